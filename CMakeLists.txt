@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(followsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(FOLLOWSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FOLLOWSIM_BUILD_SIM "Build sim/, scenarios/ and tools/ (needs MuJoCo and EGL)" ON)
+
+include(cmake/FollowsimWarnings.cmake)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect video videoio tracking)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Where the data files live when nothing overrides it (FOLLOWSIM_MODELS_DIR, FOLLOWSIM_SCENARIOS_DIR).
+set(FOLLOWSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(tracking)
+add_subdirectory(control)
+if(FOLLOWSIM_BUILD_SIM)
+  include(cmake/FindMuJoCoEGL.cmake)
+  find_package(yaml-cpp REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(fmt REQUIRED)
+  add_subdirectory(sim)
+  add_subdirectory(scenarios)
+  add_subdirectory(tools)
+endif()
+
+if(FOLLOWSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+add_library(followsim_control STATIC
+  follower.cc
+)
+add_library(followsim::control ALIAS followsim_control)
+target_include_directories(followsim_control PUBLIC ${PROJECT_SOURCE_DIR})
+# Only the tracking/ types are used (header-level); no OpenCV algorithms, no MuJoCo.
+target_link_libraries(followsim_control PUBLIC followsim::tracking Eigen3::Eigen)
+followsim_warnings(followsim_control)

@@ -1,0 +1,247 @@
+#include "control/follower.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace followsim {
+
+namespace {
+
+constexpr double kVelocityWindow_s = 1.0;    // target velocity: line fit over this much history
+constexpr double kMinVelocitySpan_s = 0.3;   // shorter history gives no velocity estimate
+constexpr std::size_t kMaxSamples = 64;      // bounds the window at high control rates
+constexpr double kStandingSpeed_mps = 0.2;   // slower targets count as standing still
+constexpr double kArriveTolerance_m = 0.05;  // last-seen point reached within this
+constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
+constexpr double kHeadingTolerance_rad = 0.1;
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+double wrapAngle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+
+Eigen::Matrix2d rotation(double yaw_rad) { return Eigen::Rotation2Dd(yaw_rad).toRotationMatrix(); }
+
+}  // namespace
+
+std::vector<std::string> FollowerParams::validate() const {
+  std::vector<std::string> problems;
+  auto positive = [&](double x, const char* name) {
+    if (!(x > 0) || !std::isfinite(x))
+      problems.push_back(std::string(name) + " must be positive (got " + num(x) + ")");
+  };
+  auto nonNegative = [&](double x, const char* name) {
+    if (!(x >= 0) || !std::isfinite(x))
+      problems.push_back(std::string(name) + " must be >= 0 (got " + num(x) + ")");
+  };
+  positive(follow_distance_m, "follow_distance_m");
+  positive(max_speed_mps, "max_speed_mps");
+  nonNegative(max_reverse_mps, "max_reverse_mps");
+  positive(max_accel_mps2, "max_accel_mps2");
+  positive(max_omega_radps, "max_omega_radps");
+  positive(max_alpha_radps2, "max_alpha_radps2");
+  positive(safety_distance_m, "safety_distance_m");
+  positive(slow_distance_m, "slow_distance_m");
+  positive(distance_gain, "distance_gain");
+  positive(heading_gain, "heading_gain");
+  nonNegative(lost_timeout_s, "lost_timeout_s");
+  nonNegative(search_turn_rate_radps, "search_turn_rate_radps");
+  if (safety_distance_m >= follow_distance_m)
+    problems.push_back("safety_distance_m (" + num(safety_distance_m) +
+                       ") must be less than follow_distance_m (" + num(follow_distance_m) + ")");
+  if (!(slow_distance_m >= safety_distance_m && slow_distance_m <= follow_distance_m))
+    problems.push_back("slow_distance_m (" + num(slow_distance_m) +
+                       ") must lie between safety_distance_m (" + num(safety_distance_m) +
+                       ") and follow_distance_m (" + num(follow_distance_m) + ")");
+  if (search_turn_rate_radps > max_omega_radps)
+    problems.push_back("search_turn_rate_radps (" + num(search_turn_rate_radps) +
+                       ") must not exceed max_omega_radps (" + num(max_omega_radps) + ")");
+  return problems;
+}
+
+std::string_view toString(FollowerMode m) {
+  switch (m) {
+    case FollowerMode::kFollowing: return "following";
+    case FollowerMode::kGoingToLastSeen: return "going_to_last_seen";
+    case FollowerMode::kTurningToHeading: return "turning_to_heading";
+    case FollowerMode::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
+Follower::Follower(const FollowerParams& params) : params_(params) {
+  const auto problems = params_.validate();
+  if (!problems.empty()) {
+    std::string msg = "invalid follower parameters:";
+    for (const auto& p : problems) msg += "\n  " + p;
+    throw std::invalid_argument(msg);
+  }
+  recent_.reserve(kMaxSamples);
+}
+
+VelocityCommand Follower::step(const TargetInRobot& target, const Odometry& odom, double dt_s) {
+  if (!(dt_s > 0) || !std::isfinite(dt_s))
+    throw std::invalid_argument("Follower::step: dt_s must be positive (got " + num(dt_s) + ")");
+  t_s_ += dt_s;
+  const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
+  const double yaw = odom.yaw_rad;
+  // A coasting prediction is not trusted for following: the robot goes where it last saw it.
+  const bool usable = target.has_position &&
+                      (target.seen || target.state == TrackState::kTracking) &&
+                      target.p_RT.allFinite();
+
+  VelocityCommand wanted;
+  if (usable) {
+    mode_ = FollowerMode::kFollowing;
+    remember(p_OR + rotation(yaw) * target.p_RT, p_OR);
+    wanted = follow(target.p_RT, yaw);
+  } else if (!has_last_seen_) {
+    mode_ = FollowerMode::kStopped;
+  } else {
+    if (mode_ == FollowerMode::kFollowing) startSearch();
+    // The tolerance absorbs rounding in t_s_, a sum of dt_s: a timeout of whole steps ends
+    // on its step.
+    if (mode_ != FollowerMode::kStopped && t_s_ - lost_at_s_ >= params_.lost_timeout_s - 1e-9)
+      mode_ = FollowerMode::kStopped;
+    if (mode_ == FollowerMode::kGoingToLastSeen) wanted = goToLastSeen(p_OR, yaw);
+    if (mode_ == FollowerMode::kTurningToHeading) wanted = turnToHeading(yaw);
+  }
+
+  VelocityCommand cmd = limit(wanted, dt_s);
+  // Near a seen target the distance cap wins over the acceleration limit: a person stepping
+  // towards the robot must not be driven into.
+  if (usable) cmd.v_mps = std::min(cmd.v_mps, forwardCap(target.p_RT.norm()));
+  last_cmd_ = cmd;
+  return cmd;
+}
+
+double Follower::forwardCap(double d_m) const {
+  const double s = params_.safety_distance_m, slow = params_.slow_distance_m;
+  const double ramp = slow > s ? std::clamp((d_m - s) / (slow - s), 0.0, 1.0) : (d_m > s ? 1 : 0);
+  return params_.max_speed_mps * ramp;
+}
+
+VelocityCommand Follower::follow(const Eigen::Vector2d& p_RT, double yaw_rad) const {
+  const double d = p_RT.norm();
+  if (d < 1e-6) return {};
+  const double bearing = std::atan2(p_RT.y(), p_RT.x());
+  const Eigen::Vector2d u_R = p_RT / d;
+  // The target's own motion as feedforward, so a walking target is held at follow distance
+  // rather than at the distance where the P term alone makes walking speed.
+  const Eigen::Vector2d v_RT =
+      has_v_OT_ ? Eigen::Vector2d(rotation(-yaw_rad) * v_OT_) : Eigen::Vector2d::Zero();
+  const double away = v_RT.dot(u_R);
+  const double sideways = u_R.x() * v_RT.y() - u_R.y() * v_RT.x();
+
+  VelocityCommand c;
+  c.v_mps = std::clamp(away + params_.distance_gain * (d - params_.follow_distance_m),
+                       -params_.max_reverse_mps, params_.max_speed_mps);
+  // Never faster than what still brakes to a stop at the safety distance within max_accel
+  // (were the target to stop now), plus the target's own speed away from the robot.
+  const double braking = std::max(0.0, away) +
+      std::sqrt(2 * params_.max_accel_mps2 * std::max(0.0, d - params_.safety_distance_m));
+  if (c.v_mps > 0) c.v_mps = std::min({c.v_mps, forwardCap(d), braking});
+  // Turn before driving: no translation while the target is to the side or behind.
+  c.v_mps *= std::max(0.0, std::cos(bearing));
+  c.omega_radps = params_.heading_gain * bearing + sideways / d;
+  return c;
+}
+
+void Follower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR) {
+  has_last_seen_ = true;
+  last_seen_p_OT_ = p_OT;
+  const Eigen::Vector2d r = p_OT - p_OR;
+  last_bearing_O_rad_ = std::atan2(r.y(), r.x());
+
+  const auto stale = std::find_if(recent_.begin(), recent_.end(), [&](const Sample& s) {
+    return s.t_s >= t_s_ - kVelocityWindow_s;
+  });
+  recent_.erase(recent_.begin(), stale);
+  if (recent_.size() >= kMaxSamples) recent_.erase(recent_.begin());
+  recent_.push_back({t_s_, p_OT});
+
+  // Least-squares line through the window: a low-pass on position noise that has no lag for
+  // a target walking at constant velocity.
+  has_v_OT_ = false;
+  if (recent_.size() < 3 || recent_.back().t_s - recent_.front().t_s < kMinVelocitySpan_s) return;
+  double t_mean = 0;
+  Eigen::Vector2d p_mean = Eigen::Vector2d::Zero();
+  for (const auto& s : recent_) {
+    t_mean += s.t_s;
+    p_mean += s.p_OT;
+  }
+  t_mean /= recent_.size();
+  p_mean /= recent_.size();
+  double stt = 0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& s : recent_) {
+    stt += (s.t_s - t_mean) * (s.t_s - t_mean);
+    stp += (s.t_s - t_mean) * (s.p_OT - p_mean);
+  }
+  v_OT_ = stp / stt;
+  has_v_OT_ = true;
+}
+
+void Follower::startSearch() {
+  mode_ = FollowerMode::kGoingToLastSeen;
+  lost_at_s_ = t_s_;
+  searching_ = false;
+  search_sign_ = 1;
+  // Where the target was walking to; a target standing still is looked for where it stood.
+  heading_goal_rad_ = has_v_OT_ && v_OT_.norm() >= kStandingSpeed_mps
+                          ? std::atan2(v_OT_.y(), v_OT_.x())
+                          : last_bearing_O_rad_;
+}
+
+VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
+  // Stop short of the point: the target may be standing just behind whatever hid it.
+  const double stop = std::max(0.5 * params_.follow_distance_m, params_.safety_distance_m);
+  const Eigen::Vector2d r_R = rotation(-yaw_rad) * (last_seen_p_OT_ - p_OR);
+  const double dist = r_R.norm();
+  if (dist <= stop + kArriveTolerance_m) {
+    mode_ = FollowerMode::kTurningToHeading;
+    return {};
+  }
+  const double bearing = std::atan2(r_R.y(), r_R.x());
+  const double left = dist - stop;
+  VelocityCommand c;
+  c.v_mps = std::min({params_.max_speed_mps, params_.distance_gain * left,
+                      std::sqrt(2 * params_.max_accel_mps2 * left)});
+  c.v_mps = std::max(c.v_mps, std::min(kCreepSpeed_mps, params_.max_speed_mps));
+  c.v_mps *= std::max(0.0, std::cos(bearing));
+  c.omega_radps = params_.heading_gain * bearing;
+  return c;
+}
+
+VelocityCommand Follower::turnToHeading(double yaw_rad) {
+  if (!searching_) {
+    const double e = wrapAngle(heading_goal_rad_ - yaw_rad);
+    if (std::abs(e) > kHeadingTolerance_rad) {
+      search_sign_ = e > 0 ? 1 : -1;
+      return {0, params_.heading_gain * e};
+    }
+    searching_ = true;
+  }
+  // Keep sweeping the way the robot was turning, slowly, until the timeout.
+  return {0, search_sign_ * params_.search_turn_rate_radps};
+}
+
+VelocityCommand Follower::limit(const VelocityCommand& wanted, double dt_s) const {
+  const double dv = params_.max_accel_mps2 * dt_s, dw = params_.max_alpha_radps2 * dt_s;
+  VelocityCommand c;
+  c.v_mps = std::clamp(wanted.v_mps, last_cmd_.v_mps - dv, last_cmd_.v_mps + dv);
+  c.v_mps = std::clamp(c.v_mps, -params_.max_reverse_mps, params_.max_speed_mps);
+  c.omega_radps = std::clamp(wanted.omega_radps, last_cmd_.omega_radps - dw,
+                             last_cmd_.omega_radps + dw);
+  c.omega_radps = std::clamp(c.omega_radps, -params_.max_omega_radps, params_.max_omega_radps);
+  return c;
+}
+
+}  // namespace followsim

@@ -1,0 +1,92 @@
+#pragma once
+// The following controller: holds follow_distance_m behind the target and keeps it centred,
+// within speed, acceleration and turn-rate limits; when the target is lost it drives to where
+// the target was last seen, turns towards where it was heading, and stops after a bounded time.
+//
+// Following: v = (target speed away from the robot) + distance_gain * (d - follow_distance_m),
+// capped to ramp down between slow_distance_m and safety_distance_m (zero forward inside it,
+// even against max_accel_mps2), and scaled by max(0, cos bearing) so it turns before driving;
+// omega = heading_gain * bearing + (target speed across the line of sight) / d. The target's
+// velocity is a line fit over the last 1 s of seen positions in the odometry frame.
+// Target not seen (or only predicted by the tracker): drive to the last-seen point, stopping
+// max(0.5 * follow_distance_m, safety_distance_m) short of it; turn in place to the target's
+// last heading (or, if it moved slower than 0.2 m/s, to its last bearing); then sweep the same
+// way at search_turn_rate_radps; stop lost_timeout_s after the loss. Never seen: stopped.
+// Every command is rate-limited against the previous one and clamped to the limits.
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/types.h"
+#include "tracking/types.h"
+
+namespace followsim {
+
+struct FollowerParams {
+  double follow_distance_m = 1.5;     // desired planar distance to the target
+  double max_speed_mps = 1.2;         // forward speed limit (never drives backwards faster than
+                                      // max_reverse_mps)
+  double max_reverse_mps = 0.2;
+  double max_accel_mps2 = 1.0;        // |dv/dt| limit
+  double max_omega_radps = 1.5;       // |yaw rate| limit
+  double max_alpha_radps2 = 4.0;      // |d omega/dt| limit
+  double safety_distance_m = 0.7;     // stop (no forward motion) inside this distance to the target
+  double slow_distance_m = 1.1;       // forward speed ramps to zero between this and safety
+  double distance_gain = 1.0;         // 1/s: forward speed per metre of distance error
+  double heading_gain = 2.5;          // 1/s: yaw rate per radian of bearing error
+  double lost_timeout_s = 8.0;        // how long to search for a lost target before stopping
+  double search_turn_rate_radps = 0.6;
+
+  // Every problem at once, one line each; empty when valid.
+  std::vector<std::string> validate() const;
+};
+
+enum class FollowerMode { kFollowing, kGoingToLastSeen, kTurningToHeading, kStopped };
+std::string_view toString(FollowerMode m);
+
+class Follower {
+ public:
+  // Throws std::invalid_argument listing every problem when params.validate() is not empty.
+  explicit Follower(const FollowerParams& params);
+
+  // One control step. `target` is the tracker's estimate in the robot frame, `odom` the wheel
+  // odometry at this step, dt_s > 0 the time since the last step.
+  VelocityCommand step(const TargetInRobot& target, const Odometry& odom, double dt_s);
+
+  FollowerMode mode() const { return mode_; }
+  const FollowerParams& params() const { return params_; }
+
+ private:
+  // A last-seen target position in the odometry frame, at follower time t_s.
+  struct Sample {
+    double t_s;
+    Eigen::Vector2d p_OT;
+  };
+
+  VelocityCommand follow(const Eigen::Vector2d& p_RT, double yaw_rad) const;
+  double forwardCap(double d_m) const;
+  VelocityCommand goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad);
+  VelocityCommand turnToHeading(double yaw_rad);
+  void remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR);
+  void startSearch();
+  VelocityCommand limit(const VelocityCommand& wanted, double dt_s) const;
+
+  FollowerParams params_;
+  FollowerMode mode_ = FollowerMode::kStopped;
+  double t_s_ = 0;                      // follower time, sum of dt_s
+  VelocityCommand last_cmd_;            // for the acceleration limits
+  std::vector<Sample> recent_;          // last-seen positions over the velocity window
+  bool has_last_seen_ = false;
+  Eigen::Vector2d last_seen_p_OT_{0, 0};
+  double last_bearing_O_rad_ = 0;       // direction robot -> target when last seen, odom frame
+  Eigen::Vector2d v_OT_{0, 0};          // target velocity estimate, odom frame, m/s
+  bool has_v_OT_ = false;
+  double lost_at_s_ = 0;                // follower time of the loss
+  double heading_goal_rad_ = 0;         // yaw to turn to after reaching the last-seen point
+  bool searching_ = false;              // heading reached: sweeping at search_turn_rate_radps
+  double search_sign_ = 1;              // +1 sweeps left, -1 right
+};
+
+}  // namespace followsim

@@ -1,0 +1,252 @@
+#include "scenarios/recorders.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/world.h"
+
+namespace followsim {
+
+namespace fs = std::filesystem;
+
+void prepareOutputDir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError(fmt::format("cannot create output folder {}: {}", dir.string(), ec.message()));
+  const fs::path probe = dir / ".followsim_write_check";
+  {
+    std::ofstream f(probe);
+    if (!f) throw OutputError(fmt::format("output folder {} is not writable", dir.string()));
+  }
+  fs::remove(probe, ec);
+}
+
+namespace {
+
+std::ofstream openOrThrow(const fs::path& file) {
+  std::ofstream out(file);
+  if (!out) throw OutputError("cannot write " + file.string());
+  return out;
+}
+
+void writeImage(const fs::path& file, const cv::Mat& image) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(file.string(), image);
+  } catch (const cv::Exception& e) {
+    throw OutputError("cannot write " + file.string() + ": " + e.what());
+  }
+  if (!ok) throw OutputError("cannot write " + file.string());
+}
+
+nlohmann::json boxJson(const cv::Rect2d& b) { return {b.x, b.y, b.width, b.height}; }
+
+}  // namespace
+
+TimelineRecorder::TimelineRecorder(const fs::path& file) : file_(file), out_(openOrThrow(file)) {
+  out_ << "t,robot_x,robot_y,robot_yaw,target_x,target_y,target_distance,target_visible,"
+          "tracker_ran,est_seen,est_state,est_confidence,est_x,est_y,est_w,est_h,est_px,est_py,est_pz,"
+          "cmd_v,cmd_omega,follower_mode,odom_x,odom_y,odom_yaw,nearest_person,contacts\n";
+}
+
+void TimelineRecorder::onTick(const TickView& view) {
+  const TickRecord& r = view.record;
+  const PersonTruth& target = r.people[r.target];
+  const TargetEstimate& e = r.estimate;
+  out_ << fmt::format(
+      "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{},{},{:.3f},{:.1f},{:.1f},{:.1f},"
+      "{:.1f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{}\n",
+      r.t_s, r.robot_W.x(), r.robot_W.y(), r.robot_W.z(), target.p_W_pelvis.x(),
+      target.p_W_pelvis.y(), r.target_distance_m, target.visible_fraction, r.tracker_ran ? 1 : 0,
+      e.seen ? 1 : 0, r.tracker_ran ? toString(e.state) : "none", e.confidence, e.box.x, e.box.y,
+      e.box.width, e.box.height, e.p_CT.x(), e.p_CT.y(), e.p_CT.z(), r.command.v_mps,
+      r.command.omega_radps, r.follower_mode, r.odom.x_m, r.odom.y_m, r.odom.yaw_rad,
+      r.nearest_person_m, r.contacts);
+  if (!out_) throw OutputError("cannot write " + file_.string() + " (disk full?)");
+}
+
+cv::Mat drawOverlay(const TickView& view) {
+  cv::Mat image = view.frame.left.clone();
+  const TickRecord& r = view.record;
+  for (const auto& p : r.people) {
+    if (!p.in_left) continue;
+    const cv::Scalar colour = p.target ? cv::Scalar(0, 220, 0) : cv::Scalar(200, 200, 200);
+    cv::rectangle(image, p.box_left, colour, 1);
+    cv::putText(image, p.id, p.box_left.tl() + cv::Point2d(2, 12), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                colour, 1, cv::LINE_AA);
+  }
+  const TargetEstimate& e = r.estimate;
+  if (r.tracker_ran && e.seen) {
+    const cv::Scalar colour = e.state == TrackState::kTracking ? cv::Scalar(0, 140, 255)
+                                                               : cv::Scalar(0, 230, 230);
+    cv::rectangle(image, e.box, colour, 2);
+  }
+  const std::string status = fmt::format(
+      "t {:5.1f} s  dist {:4.2f} m  tracker {}  conf {:.2f}  v {:+.2f} w {:+.2f}  {}", r.t_s,
+      r.target_distance_m, r.tracker_ran ? toString(e.state) : "waiting", e.confidence,
+      r.command.v_mps, r.command.omega_radps, r.follower_mode);
+  cv::rectangle(image, cv::Rect(0, 0, image.cols, 18), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(image, status, {4, 13}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1,
+              cv::LINE_AA);
+  return image;
+}
+
+VideoRecorder::VideoRecorder(const fs::path& file) : file_(file) {}
+
+void VideoRecorder::onStart(const ScenarioSpec& spec, const World&) {
+  const auto& c = spec.scene.camera;
+  writer_.open(file_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), c.rate_hz,
+               cv::Size(c.width, c.height));
+  if (!writer_.isOpened())
+    throw OutputError("cannot write video " + file_.string() +
+                      " (OpenCV's video writer could not open it for MP4)");
+}
+
+void VideoRecorder::onTick(const TickView& view) {
+  canvas_ = drawOverlay(view);
+  const TickRecord& r = view.record;
+  // Top-down inset: robot at the centre, heading up, 1 m = 25 px.
+  const int size = std::min(canvas_.rows, canvas_.cols) / 3;
+  const double scale = 25.0;
+  const cv::Rect inset(canvas_.cols - size - 6, canvas_.rows - size - 6, size, size);
+  cv::Mat roi = canvas_(inset);
+  roi = roi * 0.3;
+  const double yaw = r.robot_W.z();
+  auto toInset = [&](double x, double y) {
+    const double dx = x - r.robot_W.x(), dy = y - r.robot_W.y();
+    const double fwd = std::cos(yaw) * dx + std::sin(yaw) * dy;
+    const double left = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+    return cv::Point2d(size / 2.0 - left * scale, size * 0.7 - fwd * scale);
+  };
+  robot_trail_.emplace_back(r.robot_W.x(), r.robot_W.y());
+  target_trail_.emplace_back(r.people[r.target].p_W_pelvis.x(), r.people[r.target].p_W_pelvis.y());
+  for (size_t i = 1; i < robot_trail_.size(); ++i) {
+    cv::line(roi, toInset(robot_trail_[i - 1].x, robot_trail_[i - 1].y),
+             toInset(robot_trail_[i].x, robot_trail_[i].y), cv::Scalar(255, 160, 60), 1, cv::LINE_AA);
+    cv::line(roi, toInset(target_trail_[i - 1].x, target_trail_[i - 1].y),
+             toInset(target_trail_[i].x, target_trail_[i].y), cv::Scalar(0, 160, 0), 1, cv::LINE_AA);
+  }
+  // Field of view wedge.
+  const double half_fov = std::atan(0.5 * canvas_.cols / view.world.calibration().intrinsics.fx);
+  const cv::Point2d apex(size / 2.0, size * 0.7);
+  for (double a : {half_fov, -half_fov})
+    cv::line(roi, apex, apex + cv::Point2d(-std::sin(a), -std::cos(a)) * size, cv::Scalar(90, 90, 90), 1);
+  for (const auto& p : r.people) {
+    const cv::Scalar colour = p.target ? cv::Scalar(0, 220, 0) : cv::Scalar(200, 200, 200);
+    cv::circle(roi, toInset(p.p_W_pelvis.x(), p.p_W_pelvis.y()), 4, colour, cv::FILLED, cv::LINE_AA);
+  }
+  cv::rectangle(roi, cv::Rect(static_cast<int>(apex.x) - 5, static_cast<int>(apex.y) - 6, 10, 12),
+                cv::Scalar(255, 160, 60), cv::FILLED);
+  if (r.tracker_ran && r.estimate.has_position) {
+    const Eigen::Vector3d& p = r.estimate.p_CT;  // camera: x right, z forward
+    const cv::Point2d q = apex + cv::Point2d(p.x() * scale, -p.z() * scale);
+    cv::drawMarker(roi, q, cv::Scalar(0, 140, 255), cv::MARKER_CROSS, 10, 2);
+  }
+  cv::rectangle(canvas_, inset, cv::Scalar(255, 255, 255), 1);
+  writer_.write(canvas_);
+}
+
+SnapshotRecorder::SnapshotRecorder(const fs::path& dir, double at_s) : dir_(dir), at_s_(at_s) {}
+
+void SnapshotRecorder::onTick(const TickView& view) {
+  if (written_ || view.record.t_s + 1e-9 < at_s_) return;
+  written_ = true;
+  writeImage(dir_ / "left.png", view.frame.left);
+  writeImage(dir_ / "right.png", view.frame.right);
+  writeImage(dir_ / "depth.tiff", view.depth_left);
+  cv::Mat depth_mm;
+  view.depth_left.convertTo(depth_mm, CV_16U, 1000.0);  // saturates beyond 65.5 m
+  writeImage(dir_ / "depth_mm.png", depth_mm);
+  writeImage(dir_ / "mask.png", view.mask_left);
+  writeImage(dir_ / "mask_right.png", view.mask_right);
+  writeImage(dir_ / "overlay.png", drawOverlay(view));
+  view.world.calibration().save(dir_ / "calibration.yaml");
+
+  nlohmann::json labels;
+  labels["time_s"] = view.record.t_s;
+  labels["frame"] = view.record.index;
+  labels["mask_ids"] = "mask value = index in people + 1; 0 = background";
+  labels["people"] = nlohmann::json::array();
+  for (size_t i = 0; i < view.record.people.size(); ++i) {
+    const PersonTruth& p = view.record.people[i];
+    nlohmann::json j;
+    j["id"] = p.id;
+    j["mask_id"] = i + 1;
+    j["target"] = p.target;
+    j["visible_fraction"] = p.visible_fraction;
+    j["box_left"] = p.in_left ? boxJson(p.box_left) : nlohmann::json(nullptr);
+    j["box_right"] = p.in_right ? boxJson(p.box_right) : nlohmann::json(nullptr);
+    j["pelvis_camera_m"] = {p.p_C_pelvis.x(), p.p_C_pelvis.y(), p.p_C_pelvis.z()};
+    j["pelvis_world_m"] = {p.p_W_pelvis.x(), p.p_W_pelvis.y(), p.p_W_pelvis.z()};
+    labels["people"].push_back(j);
+  }
+  auto out = openOrThrow(dir_ / "labels.json");
+  out << labels.dump(2) << "\n";
+  if (!out) throw OutputError("cannot write " + (dir_ / "labels.json").string());
+}
+
+ProgressLine::ProgressLine() : enabled_(isatty(STDERR_FILENO) != 0) {}
+
+void ProgressLine::onStart(const ScenarioSpec& spec, const World&) {
+  name_ = spec.name;
+  duration_s_ = spec.duration_s;
+  started_ = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void ProgressLine::onTick(const TickView& view) {
+  if (!enabled_ || view.record.index % 5 != 0) return;
+  const double now =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  const double rtf = view.record.t_s / std::max(1e-6, now - started_);
+  std::fprintf(stderr, "\r%s  %5.1f / %.0f s  distance %4.2f m  tracker %-8s  %4.2fx real time ",
+               name_.c_str(), view.record.t_s, duration_s_, view.record.target_distance_m,
+               view.record.tracker_ran ? std::string(toString(view.record.estimate.state)).c_str() : "waiting",
+               rtf);
+  std::fflush(stderr);
+}
+
+void ProgressLine::finish() {
+  if (enabled_) std::fprintf(stderr, "\n");
+}
+
+namespace {
+nlohmann::json stageJson(std::vector<double> ms) {
+  if (ms.empty()) return nullptr;
+  std::sort(ms.begin(), ms.end());
+  double sum = 0;
+  for (double v : ms) sum += v;
+  auto pct = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<size_t>(q * ms.size()))]; };
+  return {{"mean_ms", sum / ms.size()}, {"median_ms", pct(0.5)}, {"p95_ms", pct(0.95)}, {"max_ms", ms.back()}};
+}
+}  // namespace
+
+void writeCostJson(const RunResult& result, const fs::path& file) {
+  const RunCost& c = result.cost;
+  nlohmann::json j;
+  j["scenario"] = result.spec.name;
+  j["egl_platform"] = c.egl_platform;
+  j["gl_renderer"] = c.gl_renderer;
+  j["ticks"] = result.ticks.size();
+  j["sim_s"] = c.sim_s;
+  j["wall_s"] = c.wall_s;
+  j["real_time_factor"] = c.wall_s > 0 ? c.sim_s / c.wall_s : 0.0;
+  j["ticks_per_s"] = c.wall_s > 0 ? result.ticks.size() / c.wall_s : 0.0;
+  j["stages"] = {{"physics", stageJson(c.stages.physics_ms)},
+                 {"render", stageJson(c.stages.render_ms)},
+                 {"ground_truth", stageJson(c.stages.ground_truth_ms)},
+                 {"tracker", stageJson(c.stages.tracker_ms)},
+                 {"controller", stageJson(c.stages.controller_ms)},
+                 {"tick", stageJson(c.stages.tick_ms)}};
+  auto out = openOrThrow(file);
+  out << j.dump(2) << "\n";
+  if (!out) throw OutputError("cannot write " + file.string());
+}
+
+}  // namespace followsim

@@ -1,0 +1,87 @@
+#pragma once
+// Observers of the closed loop that write a run's outputs.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <opencv2/videoio.hpp>
+#include <string>
+
+#include "scenarios/runner.h"
+
+namespace followsim {
+
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Creates `dir` (and parents) and checks it can be written; throws OutputError naming it.
+void prepareOutputDir(const std::filesystem::path& dir);
+
+// timeline.csv: one row per camera tick. Deterministic: fixed decimals, no wall-clock values.
+class TimelineRecorder : public RunObserver {
+ public:
+  explicit TimelineRecorder(const std::filesystem::path& file);
+  void onTick(const TickView& view) override;
+
+ private:
+  std::filesystem::path file_;
+  std::ofstream out_;
+};
+
+// An MP4 of the left image with the estimate (orange: tracking, yellow: coasting) and the
+// target's ground-truth box (green) drawn, a status line, and a top-down inset of robot and people.
+class VideoRecorder : public RunObserver {
+ public:
+  explicit VideoRecorder(const std::filesystem::path& file);
+  void onStart(const ScenarioSpec& spec, const World& world) override;
+  void onTick(const TickView& view) override;
+
+ private:
+  std::filesystem::path file_;
+  cv::VideoWriter writer_;
+  cv::Mat canvas_;
+  std::vector<cv::Point2d> robot_trail_, target_trail_;
+};
+
+// Writes the files of `followsim snapshot` for the first tick at or after `at_s`: left.png,
+// right.png, depth.tiff (float metres), depth_mm.png (16-bit millimetres, 0 = no return),
+// mask.png (16-bit person index + 1, 0 = background), labels.json and calibration.yaml.
+class SnapshotRecorder : public RunObserver {
+ public:
+  SnapshotRecorder(const std::filesystem::path& dir, double at_s);
+  void onTick(const TickView& view) override;
+  bool wantsDepth() const override { return true; }
+  bool wantsRightMask() const override { return true; }
+  bool written() const { return written_; }
+
+ private:
+  std::filesystem::path dir_;
+  double at_s_;
+  bool written_ = false;
+};
+
+// A single updating progress line on a terminal (stderr); silent when stderr is not a terminal.
+class ProgressLine : public RunObserver {
+ public:
+  ProgressLine();
+  void onStart(const ScenarioSpec& spec, const World& world) override;
+  void onTick(const TickView& view) override;
+  void finish();
+
+ private:
+  bool enabled_;
+  std::string name_;
+  double duration_s_ = 0;
+  double started_ = 0;
+};
+
+// Draws an OpenCV image of the person boxes and the estimate on a copy of the left image.
+cv::Mat drawOverlay(const TickView& view);
+
+// metrics.json, cost.json (wall-clock figures, apart from the deterministic outputs).
+void writeCostJson(const RunResult& result, const std::filesystem::path& file);
+
+}  // namespace followsim

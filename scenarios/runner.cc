@@ -1,0 +1,208 @@
+#include "scenarios/runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <fmt/format.h>
+
+#include "control/follower.h"
+#include "sim/egl_context.h"
+#include "sim/ground_truth.h"
+#include "sim/stereo_renderer.h"
+#include "sim/world.h"
+#include "tracking/tracker.h"
+
+namespace followsim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+constexpr double kInitVisibleFraction = 0.3;
+
+// Planar point from the left camera frame (OpenCV axes) into the robot frame.
+Eigen::Vector2d cameraToRobot(const Eigen::Vector3d& p_C, const Eigen::Vector3d& camera_R) {
+  return {camera_R.x() + p_C.z(), camera_R.y() - p_C.x()};
+}
+
+// A point seen in the robot frame at odometry pose `then`, expressed in the robot frame at `now`.
+Eigen::Vector2d moveWithOdometry(const Eigen::Vector2d& p, const Odometry& then, const Odometry& now) {
+  const double c0 = std::cos(then.yaw_rad), s0 = std::sin(then.yaw_rad);
+  const Eigen::Vector2d p_O(then.x_m + c0 * p.x() - s0 * p.y(), then.y_m + s0 * p.x() + c0 * p.y());
+  const double c1 = std::cos(now.yaw_rad), s1 = std::sin(now.yaw_rad);
+  const Eigen::Vector2d d = p_O - Eigen::Vector2d(now.x_m, now.y_m);
+  return {c1 * d.x() + s1 * d.y(), -s1 * d.x() + c1 * d.y()};
+}
+
+struct DelayedFrame {
+  StereoFrame frame;
+  Odometry odom;
+};
+
+}  // namespace
+
+ScenarioSpec applyOverrides(ScenarioSpec spec, const RunOptions& options) {
+  if (!options.tracker.empty()) spec.tracker.type = options.tracker;
+  if (options.seed) spec.scene.seed = *options.seed;
+  return spec;
+}
+
+struct Runner::Impl {
+  EglContext& egl;
+  World world;
+  StereoRenderer renderer;
+  Follower follower;
+  std::unique_ptr<Tracker> tracker;
+  std::vector<TargetTruth> truth_by_index;  // for the oracle, and to initialize any tracker
+  int target = -1;
+
+  Impl(const ScenarioSpec& spec)
+      : egl(processEglContext()),
+        world(spec.scene),
+        renderer(world, spec.scene.camera),
+        follower(spec.controller) {
+    for (size_t i = 0; i < spec.scene.people.size(); ++i)
+      if (spec.scene.people[i].target) target = static_cast<int>(i);
+    if (target < 0) throw std::invalid_argument("scenario " + spec.name + " has no target person");
+    TrackerContext context;
+    context.calibration = world.calibration();
+    context.seed = spec.scene.seed;
+    context.oracle = spec.tracker.oracle;
+    context.truth = [this](std::int64_t index) {
+      return index >= 0 && index < static_cast<std::int64_t>(truth_by_index.size())
+                 ? truth_by_index[index]
+                 : TargetTruth{};
+    };
+    tracker = makeTracker(spec.tracker.type, context);
+  }
+};
+
+Runner::Runner(const ScenarioSpec& spec, const RunOptions& options)
+    : spec_(applyOverrides(spec, options)), options_(options), impl_(std::make_unique<Impl>(spec_)) {}
+
+Runner::~Runner() = default;
+
+RunResult Runner::run() {
+  Impl& s = *impl_;
+  World& world = s.world;
+  const CameraConfig& camera = spec_.scene.camera;
+  const double tick_s = 1.0 / camera.rate_hz;
+  const double end_s = options_.stop_at_s >= 0 ? std::min(options_.stop_at_s, spec_.duration_s)
+                                               : spec_.duration_s;
+  const auto ticks = static_cast<std::int64_t>(std::floor(end_s * camera.rate_hz + 1e-9)) + 1;
+  // Frames reach the tracker this many ticks late.
+  const auto delay = static_cast<std::int64_t>(std::ceil(camera.latency_ms * 1e-3 * camera.rate_hz - 1e-9));
+
+  RunResult result;
+  result.cost.egl_platform = s.egl.platform();
+  result.cost.gl_renderer = s.egl.renderer();
+  result.ticks.reserve(ticks);
+  for (auto* o : observers_) o->onStart(spec_, world);
+
+  std::deque<DelayedFrame> pending;
+  StereoFrame frame;
+  cv::Mat depth, mask_left, mask_right;
+  size_t next_event = 0;
+  bool want_depth = false, want_right_mask = false;
+  for (auto* o : observers_) {
+    want_depth = want_depth || o->wantsDepth();
+    want_right_mask = want_right_mask || o->wantsRightMask();
+  }
+  auto events = spec_.scene.light_events;
+  std::sort(events.begin(), events.end(), [](auto& a, auto& b) { return a.at_s < b.at_s; });
+  bool tracker_started = false;
+  VelocityCommand command;
+  StageTimes& times = result.cost.stages;
+  const auto run_start = Clock::now();
+
+  for (std::int64_t k = 0; k < ticks; ++k) {
+    const auto tick_start = Clock::now();
+    const double t = k * tick_s;
+    TickRecord rec;
+    rec.index = k;
+    rec.t_s = t;
+
+    auto t0 = Clock::now();
+    rec.contacts = world.advanceTo(t);
+    while (next_event < events.size() && events[next_event].at_s <= t + 1e-9)
+      world.setLightIntensity(events[next_event++].intensity);
+    times.physics_ms.push_back(msSince(t0));
+
+    t0 = Clock::now();
+    if (delay > 0) frame = StereoFrame{};  // the queue keeps earlier images alive
+    frame.index = k;
+    frame.stamp_s = t;
+    s.renderer.renderColour(frame.left, frame.right, want_depth ? &depth : nullptr);
+    times.render_ms.push_back(msSince(t0));
+
+    t0 = Clock::now();
+    s.renderer.renderInstances(mask_left, want_right_mask ? &mask_right : nullptr);
+    rec.people = labelPeople(world, mask_left, mask_right);
+    rec.target = s.target;
+    const PersonTruth& target = rec.people[s.target];
+    TargetTruth truth;
+    truth.in_view = target.in_left;
+    truth.box = target.box_left;
+    truth.p_CT = target.p_C_pelvis;
+    truth.visible_fraction = target.visible_fraction;
+    s.truth_by_index.push_back(truth);
+    times.ground_truth_ms.push_back(msSince(t0));
+
+    const Odometry odom = world.odometry();
+    const Pose2 pose = world.robotPose();
+    rec.robot_W = {pose.x_m, pose.y_m, pose.yaw_rad};
+    rec.odom = odom;
+    const Eigen::Vector2d robot_xy(pose.x_m, pose.y_m);
+    rec.target_distance_m = (target.p_W_pelvis.head<2>() - robot_xy).norm();
+    rec.nearest_person_m = std::numeric_limits<double>::infinity();
+    for (const auto& p : rec.people)
+      rec.nearest_person_m = std::min(rec.nearest_person_m, (p.p_W_pelvis.head<2>() - robot_xy).norm());
+
+    // The tracker sees the frame of `delay` ticks ago, with the odometry of that moment.
+    t0 = Clock::now();
+    pending.push_back({frame, odom});
+    TargetInRobot target_R;
+    if (static_cast<std::int64_t>(pending.size()) > delay) {
+      const DelayedFrame delayed = std::move(pending.front());
+      pending.pop_front();
+      const TargetTruth& seen_truth = s.truth_by_index[delayed.frame.index];
+      if (!tracker_started && seen_truth.in_view && seen_truth.visible_fraction >= kInitVisibleFraction) {
+        s.tracker->init(delayed.frame, seen_truth.box, delayed.odom);
+        tracker_started = true;
+      }
+      if (tracker_started) {
+        rec.tracker_ran = true;
+        rec.estimate = s.tracker->update(delayed.frame, delayed.odom);
+        target_R.seen = rec.estimate.seen;
+        target_R.has_position = rec.estimate.has_position;
+        target_R.confidence = rec.estimate.confidence;
+        target_R.state = rec.estimate.state;
+        if (rec.estimate.has_position)
+          target_R.p_RT = moveWithOdometry(cameraToRobot(rec.estimate.p_CT, world.leftCamera_R()),
+                                           delayed.odom, odom);
+      }
+    }
+    times.tracker_ms.push_back(msSince(t0));
+
+    t0 = Clock::now();
+    command = s.follower.step(target_R, odom, tick_s);
+    world.setCommand(command.v_mps, command.omega_radps);
+    rec.command = command;
+    rec.follower_mode = std::string(toString(s.follower.mode()));
+    times.controller_ms.push_back(msSince(t0));
+
+    const TickView view{rec, frame, depth, mask_left, mask_right, world};
+    for (auto* o : observers_) o->onTick(view);
+    result.ticks.push_back(std::move(rec));
+    times.tick_ms.push_back(msSince(tick_start));
+  }
+  result.cost.wall_s = std::chrono::duration<double>(Clock::now() - run_start).count();
+  result.cost.sim_s = (ticks - 1) * tick_s;
+  result.spec = spec_;
+  return result;
+}
+
+}  // namespace followsim

@@ -1,0 +1,90 @@
+#pragma once
+// The closed loop: physics -> stereo render -> ground truth -> tracker -> follower -> wheels,
+// once per camera tick. Every output (timeline, metrics, video, snapshots, datasets) is an
+// observer of this one loop.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenarios/spec.h"
+#include "scenarios/tick_record.h"
+#include "tracking/types.h"
+
+namespace followsim {
+
+class World;
+class EglContext;
+
+struct RunOptions {
+  std::string tracker;                  // overrides the scenario's tracker when not empty
+  std::optional<std::uint64_t> seed;    // overrides the scenario's seed
+  double stop_at_s = -1;                // end the run early at this time (< 0: full duration)
+};
+
+// What observers see at one tick; the references are valid during the call only.
+struct TickView {
+  const TickRecord& record;
+  const StereoFrame& frame;    // rendered this tick (the tracker may be given an older one)
+  const cv::Mat& depth_left;   // CV_32F metres, 0 = no return; empty unless an observer wants it
+  const cv::Mat& mask_left;    // CV_16U person index + 1, 0 = background
+  const cv::Mat& mask_right;   // empty unless an observer wants it
+  const World& world;
+};
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void onStart(const ScenarioSpec& /*spec*/, const World& /*world*/) {}
+  virtual void onTick(const TickView& view) = 0;
+  // What this observer reads beyond the images and the left mask; the loop renders only what
+  // some observer needs.
+  virtual bool wantsDepth() const { return false; }
+  virtual bool wantsRightMask() const { return false; }
+};
+
+// Wall-clock cost of a run, per stage; never part of the deterministic outputs.
+struct StageTimes {
+  std::vector<double> physics_ms, render_ms, ground_truth_ms, tracker_ms, controller_ms, tick_ms;
+};
+struct RunCost {
+  StageTimes stages;
+  double wall_s = 0;
+  double sim_s = 0;
+  std::string egl_platform;
+  std::string gl_renderer;
+};
+
+struct RunResult {
+  ScenarioSpec spec;                // as run (with the overrides applied)
+  std::vector<TickRecord> ticks;
+  RunCost cost;
+};
+
+class Runner {
+ public:
+  // Builds the world, the renderer, the tracker and the follower. Throws std::runtime_error
+  // (EglError, MujocoError, std::invalid_argument for an unknown tracker) naming what failed.
+  Runner(const ScenarioSpec& spec, const RunOptions& options);
+  ~Runner();
+
+  void addObserver(RunObserver& observer) { observers_.push_back(&observer); }
+  // Runs to the end (or options.stop_at_s). A failing observer's exception propagates.
+  RunResult run();
+
+  const ScenarioSpec& spec() const { return spec_; }
+
+ private:
+  struct Impl;
+  ScenarioSpec spec_;
+  RunOptions options_;
+  std::vector<RunObserver*> observers_;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The spec with a run's overrides applied (tracker type, seed).
+ScenarioSpec applyOverrides(ScenarioSpec spec, const RunOptions& options);
+
+}  // namespace followsim

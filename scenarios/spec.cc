@@ -1,0 +1,775 @@
+#include "scenarios/spec.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+namespace followsim {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// Trackers named in DESIGN.md; accepted even before their implementation is registered, so a
+// scenario file does not depend on how far tracking/ has got. makeTracker() has the last word.
+const char* const kDocumentedTrackers[] = {"stereo", "oracle", "kcf", "csrt", "mil", "boosting"};
+
+std::string joinKey(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+std::string indexKey(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string joinList(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// What a node is, for "expected X, got Y" messages.
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Undefined: break;
+  }
+  return "nothing";
+}
+
+// A numeric range check: lo/hi bounds, each inclusive or exclusive.
+struct Range {
+  double lo = -HUGE_VAL, hi = HUGE_VAL;
+  bool lo_open = false, hi_open = false;
+
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string text() const {
+    auto num = [](double v) {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    };
+    const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+    if (has_lo && has_hi)
+      return std::string("in ") + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) +
+             (hi_open ? ")" : "]");
+    if (has_lo) return std::string(lo_open ? "> " : ">= ") + num(lo);
+    if (has_hi) return std::string(hi_open ? "< " : "<= ") + num(hi);
+    return "any number";
+  }
+};
+const Range kAny{};
+const Range kPositive{0, HUGE_VAL, true, false};
+const Range kNonNegative{0, HUGE_VAL, false, false};
+const Range kUnit{0, 1, false, false};
+
+// Collects every problem in the file, each tied to the node where it was found.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  const std::string& file() const { return file_; }
+  bool ok() const { return problems_.empty(); }
+  // The problems in file order (those without a position first).
+  std::vector<std::string> problems() const {
+    std::vector<Problem> sorted = problems_;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const Problem& a, const Problem& b) {
+      return std::pair(a.line, a.column) < std::pair(b.line, b.column);
+    });
+    std::vector<std::string> out;
+    for (auto& p : sorted) out.push_back(std::move(p.text));
+    return out;
+  }
+
+  void report(const YAML::Mark& mark, const std::string& key, const std::string& what) {
+    std::string where = file_;
+    if (!mark.is_null()) where += ":" + std::to_string(mark.line + 1) + ":" +
+                                  std::to_string(mark.column + 1);
+    problems_.push_back({mark.is_null() ? -1 : mark.line, mark.is_null() ? -1 : mark.column,
+                         where + ": " + (key.empty() ? "" : "key '" + key + "': ") + what});
+  }
+  void report(const YAML::Node& at, const std::string& key, const std::string& what) {
+    report(at.Mark(), key, what);
+  }
+
+  // True when n is a map; reports otherwise.
+  bool isMap(const YAML::Node& n, const std::string& key) {
+    if (n.IsMap()) return true;
+    report(n, key, "expected a map, got " + describe(n));
+    return false;
+  }
+  bool isSequence(const YAML::Node& n, const std::string& key) {
+    if (n.IsSequence()) return true;
+    report(n, key, "expected a list, got " + describe(n));
+    return false;
+  }
+
+  // Reports keys of `map` that are not in `allowed` (with the allowed list and the closest
+  // match) and keys given twice (yaml-cpp silently keeps the first).
+  void checkKeys(const YAML::Node& map, const std::string& path,
+                 std::initializer_list<std::string_view> allowed) {
+    std::vector<std::string> names(allowed.begin(), allowed.end());
+    std::set<std::string> seen;
+    for (const auto& kv : map) {
+      const YAML::Node& k = kv.first;
+      if (!k.IsScalar()) {
+        report(k, path, "map keys must be plain names, got " + describe(k));
+        continue;
+      }
+      const std::string name = k.Scalar();
+      if (!seen.insert(name).second) report(k, joinKey(path, name), "given twice");
+      if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+      std::string what = "unknown key (allowed: " + joinList(names) + ")";
+      const auto best = std::min_element(names.begin(), names.end(), [&](const auto& a,
+                                                                        const auto& b) {
+        return editDistance(name, a) < editDistance(name, b);
+      });
+      if (best != names.end() && editDistance(name, *best) <= 2)
+        what += "; did you mean '" + *best + "'?";
+      report(k, joinKey(path, name), what);
+    }
+  }
+
+  std::optional<double> number(const YAML::Node& n, const std::string& key,
+                               const Range& range = kAny) {
+    if (!n.IsScalar() || n.Tag() == "!") {
+      report(n, key, "expected a number, got " + (n.IsScalar() ? "the string " : std::string()) +
+                         describe(n));
+      return std::nullopt;
+    }
+    double v = 0;
+    if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+      report(n, key, "expected a number, got " + describe(n));
+      return std::nullopt;
+    }
+    if (!range.contains(v)) {
+      report(n, key, "must be " + range.text() + ", got " + n.Scalar());
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<long long> integer(const YAML::Node& n, const std::string& key,
+                                   const Range& range = kAny) {
+    long long v = 0;
+    if (!n.IsScalar() || n.Tag() == "!" || !YAML::convert<long long>::decode(n, v)) {
+      report(n, key, "expected an integer, got " + describe(n));
+      return std::nullopt;
+    }
+    if (!range.contains(static_cast<double>(v))) {
+      report(n, key, "must be " + range.text() + ", got " + n.Scalar());
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<std::uint64_t> unsignedInteger(const YAML::Node& n, const std::string& key) {
+    std::uint64_t v = 0;
+    if (!n.IsScalar() || n.Tag() == "!" || n.Scalar().starts_with('-') ||
+        !YAML::convert<std::uint64_t>::decode(n, v)) {
+      report(n, key, "expected a non-negative integer, got " + describe(n));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<bool> boolean(const YAML::Node& n, const std::string& key) {
+    bool v = false;
+    if (!n.IsScalar() || n.Tag() == "!" || !YAML::convert<bool>::decode(n, v)) {
+      report(n, key, "expected true or false, got " + describe(n));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<std::string> string(const YAML::Node& n, const std::string& key) {
+    if (!n.IsScalar()) {
+      report(n, key, "expected a string, got " + describe(n));
+      return std::nullopt;
+    }
+    return n.Scalar();
+  }
+
+  // A list of exactly `count` numbers, each in `range`.
+  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& key,
+                                             std::size_t count, const std::string& shape,
+                                             const Range& range = kAny) {
+    if (!n.IsSequence() || n.size() != count) {
+      report(n, key, "expected " + shape + ", got " + describe(n) +
+                         (n.IsSequence() ? " of " + std::to_string(n.size()) : ""));
+      return std::nullopt;
+    }
+    std::vector<double> out;
+    bool ok = true;
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto v = number(n[i], indexKey(key, i), range);
+      ok = ok && v.has_value();
+      out.push_back(v.value_or(0));
+    }
+    if (!ok) return std::nullopt;
+    return out;
+  }
+
+ private:
+  struct Problem {
+    int line, column;
+    std::string text;
+  };
+  std::string file_;
+  std::vector<Problem> problems_;
+};
+
+// Calls read(node, key) when `name` is present in `map`.
+template <class F>
+void optionalKey(const YAML::Node& map, std::string_view name, const std::string& path, F&& read) {
+  const YAML::Node n = map[std::string(name)];
+  if (n.IsDefined()) read(n, joinKey(path, name));
+}
+template <class F>
+void requiredKey(Reader& r, const YAML::Node& map, std::string_view name, const std::string& path,
+                 F&& read) {
+  const YAML::Node n = map[std::string(name)];
+  if (n.IsDefined())
+    read(n, joinKey(path, name));
+  else
+    r.report(map, joinKey(path, name), "missing (required)");
+}
+
+void setIf(double& out, std::optional<double> v) {
+  if (v) out = *v;
+}
+
+void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraConfig& cam) {
+  if (!r.isMap(n, path)) return;
+  r.checkKeys(n, path, {"width", "height", "fovy_deg", "baseline", "mount_height", "rate_hz",
+                        "latency_ms", "shadows", "antialias"});
+  const Range pixels{1, 16384};
+  optionalKey(n, "width", path, [&](auto& v, auto k) {
+    if (auto x = r.integer(v, k, pixels)) cam.width = static_cast<int>(*x);
+  });
+  optionalKey(n, "height", path, [&](auto& v, auto k) {
+    if (auto x = r.integer(v, k, pixels)) cam.height = static_cast<int>(*x);
+  });
+  optionalKey(n, "fovy_deg", path,
+              [&](auto& v, auto k) { setIf(cam.fovy_deg, r.number(v, k, {0, 180, true, true})); });
+  optionalKey(n, "baseline", path,
+              [&](auto& v, auto k) { setIf(cam.baseline_m, r.number(v, k, kPositive)); });
+  optionalKey(n, "mount_height", path,
+              [&](auto& v, auto k) { setIf(cam.mount_height_m, r.number(v, k, kPositive)); });
+  optionalKey(n, "rate_hz", path,
+              [&](auto& v, auto k) { setIf(cam.rate_hz, r.number(v, k, kPositive)); });
+  optionalKey(n, "latency_ms", path,
+              [&](auto& v, auto k) { setIf(cam.latency_ms, r.number(v, k, kNonNegative)); });
+  optionalKey(n, "shadows", path, [&](auto& v, auto k) {
+    if (auto b = r.boolean(v, k)) cam.shadows = *b;
+  });
+  optionalKey(n, "antialias", path, [&](auto& v, auto k) {
+    if (auto x = r.integer(v, k, {0, 16})) cam.antialias_samples = static_cast<int>(*x);
+  });
+}
+
+void readRobot(Reader& r, const YAML::Node& n, const std::string& path, RobotConfig& robot,
+               bool& has_max_speed) {
+  if (!r.isMap(n, path)) return;
+  r.checkKeys(n, path, {"start", "max_speed"});
+  optionalKey(n, "start", path, [&](auto& v, auto k) {
+    if (auto xs = r.numbers(v, k, 3, "[x, y, yaw_deg]"))
+      robot.start = {(*xs)[0], (*xs)[1], (*xs)[2] * kDegToRad};
+  });
+  optionalKey(n, "max_speed", path, [&](auto& v, auto k) {
+    if (auto x = r.number(v, k, kPositive)) {
+      robot.max_speed_mps = *x;
+      has_max_speed = true;
+    }
+  });
+}
+
+void readTracker(Reader& r, const YAML::Node& n, const std::string& path, TrackerSpec& tracker) {
+  if (!r.isMap(n, path)) return;
+  r.checkKeys(n, path, {"type", "oracle"});
+  optionalKey(n, "type", path, [&](auto& v, auto k) {
+    auto type = r.string(v, k);
+    if (!type) return;
+    std::vector<std::string> known(std::begin(kDocumentedTrackers), std::end(kDocumentedTrackers));
+    for (const auto& name : trackerNames())
+      if (std::find(known.begin(), known.end(), name) == known.end()) known.push_back(name);
+    if (std::find(known.begin(), known.end(), *type) == known.end())
+      r.report(v, k, "unknown tracker '" + *type + "' (known: " + joinList(known) + ")");
+    else
+      tracker.type = *type;
+  });
+  optionalKey(n, "oracle", path, [&](auto& o, auto opath) {
+    if (!r.isMap(o, opath)) return;
+    r.checkKeys(o, opath, {"box_noise_px", "range_noise_frac", "latency_frames", "dropout_prob",
+                           "dropout_frames", "min_visible_fraction"});
+    OracleParams& p = tracker.oracle;
+    optionalKey(o, "box_noise_px", opath,
+                [&](auto& v, auto k) { setIf(p.box_noise_px, r.number(v, k, kNonNegative)); });
+    optionalKey(o, "range_noise_frac", opath,
+                [&](auto& v, auto k) { setIf(p.range_noise_frac, r.number(v, k, kNonNegative)); });
+    optionalKey(o, "latency_frames", opath, [&](auto& v, auto k) {
+      if (auto x = r.integer(v, k, {0, 1000})) p.latency_frames = static_cast<int>(*x);
+    });
+    optionalKey(o, "dropout_prob", opath,
+                [&](auto& v, auto k) { setIf(p.dropout_prob, r.number(v, k, kUnit)); });
+    optionalKey(o, "dropout_frames", opath, [&](auto& v, auto k) {
+      if (auto x = r.integer(v, k, {0, 1e6})) p.dropout_frames = static_cast<int>(*x);
+    });
+    optionalKey(o, "min_visible_fraction", opath,
+                [&](auto& v, auto k) { setIf(p.min_visible_fraction, r.number(v, k, kUnit)); });
+  });
+}
+
+void readController(Reader& r, const YAML::Node& n, const std::string& path, FollowerParams& c,
+                    bool& has_max_speed) {
+  if (!r.isMap(n, path)) return;
+  // YAML key -> FollowerParams field; ranges beyond "a number" are FollowerParams::validate()'s.
+  const std::pair<std::string_view, double FollowerParams::*> fields[] = {
+      {"follow_distance", &FollowerParams::follow_distance_m},
+      {"max_speed", &FollowerParams::max_speed_mps},
+      {"max_reverse", &FollowerParams::max_reverse_mps},
+      {"max_accel", &FollowerParams::max_accel_mps2},
+      {"max_omega", &FollowerParams::max_omega_radps},
+      {"max_alpha", &FollowerParams::max_alpha_radps2},
+      {"safety_distance", &FollowerParams::safety_distance_m},
+      {"slow_distance", &FollowerParams::slow_distance_m},
+      {"distance_gain", &FollowerParams::distance_gain},
+      {"heading_gain", &FollowerParams::heading_gain},
+      {"lost_timeout", &FollowerParams::lost_timeout_s},
+      {"search_turn_rate", &FollowerParams::search_turn_rate_radps},
+  };
+  r.checkKeys(n, path, {"follow_distance", "max_speed", "max_reverse", "max_accel", "max_omega",
+                        "max_alpha", "safety_distance", "slow_distance", "distance_gain",
+                        "heading_gain", "lost_timeout", "search_turn_rate"});
+  for (const auto& [name, member] : fields) {
+    optionalKey(n, name, path, [&](auto& v, auto k) {
+      if (auto x = r.number(v, k)) {
+        c.*member = *x;
+        if (name == "max_speed") has_max_speed = true;
+      }
+    });
+  }
+}
+
+void readClothes(Reader& r, const YAML::Node& n, const std::string& path, Clothes& clothes) {
+  const std::pair<std::string_view, Eigen::Vector3d Clothes::*> parts[] = {
+      {"shirt", &Clothes::shirt}, {"pants", &Clothes::pants}, {"skin", &Clothes::skin},
+      {"hair", &Clothes::hair},   {"shoes", &Clothes::shoes},
+  };
+  r.checkKeys(n, path, {"shirt", "pants", "skin", "hair", "shoes"});
+  for (const auto& [name, member] : parts) {
+    optionalKey(n, name, path, [&](auto& v, auto k) {
+      if (auto rgb = r.numbers(v, k, 3, "[r, g, b] with each in 0..1", kUnit))
+        clothes.*member = {(*rgb)[0], (*rgb)[1], (*rgb)[2]};
+    });
+  }
+}
+
+// One path step: exactly one of the step keys, plus that step's options.
+void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
+                  std::vector<PathStep>& steps) {
+  if (!r.isMap(n, path)) return;
+  static const char* const kKinds[] = {"to", "wait", "wait_until", "turn", "squat"};
+  std::vector<std::string> present;
+  for (const char* kind : kKinds)
+    if (n[kind].IsDefined()) present.emplace_back(kind);
+  if (present.size() != 1) {
+    r.checkKeys(n, path, {"to", "speed", "wait", "wait_until", "turn", "rate_dps", "squat"});
+    r.report(n, path,
+             present.empty()
+                 ? "a path step needs one of to, wait, wait_until, turn, squat"
+                 : "a path step has exactly one of to, wait, wait_until, turn, squat; got " +
+                       joinList(present));
+    return;
+  }
+  const std::string& kind = present.front();
+  if (kind == "to") {
+    r.checkKeys(n, path, {"to", "speed"});
+    WalkTo step;
+    bool ok = true;
+    optionalKey(n, "to", path, [&](auto& v, auto k) {
+      auto xy = r.numbers(v, k, 2, "[x, y]");
+      ok = xy.has_value();
+      if (xy) step.to = {(*xy)[0], (*xy)[1]};
+    });
+    optionalKey(n, "speed", path, [&](auto& v, auto k) {
+      auto s = r.number(v, k, kPositive);
+      ok = ok && s.has_value();
+      setIf(step.speed_mps, s);
+    });
+    if (ok) steps.emplace_back(step);
+  } else if (kind == "wait") {
+    r.checkKeys(n, path, {"wait"});
+    if (auto s = r.number(n["wait"], joinKey(path, "wait"), kNonNegative))
+      steps.emplace_back(Wait{*s});
+  } else if (kind == "wait_until") {
+    r.checkKeys(n, path, {"wait_until"});
+    if (auto s = r.number(n["wait_until"], joinKey(path, "wait_until"), kNonNegative))
+      steps.emplace_back(WaitUntil{*s});
+  } else if (kind == "turn") {
+    r.checkKeys(n, path, {"turn", "rate_dps"});
+    Turn step;
+    auto angle = r.number(n["turn"], joinKey(path, "turn"));
+    bool ok = angle.has_value();
+    if (angle) step.angle_rad = *angle * kDegToRad;
+    optionalKey(n, "rate_dps", path, [&](auto& v, auto k) {
+      auto rate = r.number(v, k, kPositive);
+      ok = ok && rate.has_value();
+      if (rate) step.rate_radps = *rate * kDegToRad;
+    });
+    if (ok) steps.emplace_back(step);
+  } else {
+    r.checkKeys(n, path, {"squat"});
+    if (auto s = r.number(n["squat"], joinKey(path, "squat"), kPositive))
+      steps.emplace_back(Squat{*s});
+  }
+}
+
+// A `clothes: same_as <id>` waiting for every person to be read.
+struct SameAs {
+  std::size_t person;
+  std::string other_id;
+  YAML::Mark mark;
+  std::string key;
+};
+
+void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonConfig& person,
+                std::size_t index, std::vector<SameAs>& same_as) {
+  r.checkKeys(n, path, {"id", "target", "height", "clothes", "start", "heading_deg", "path"});
+  requiredKey(r, n, "id", path, [&](auto& v, auto k) {
+    if (auto id = r.string(v, k)) {
+      if (id->empty())
+        r.report(v, k, "must not be empty");
+      else
+        person.id = *id;
+    }
+  });
+  optionalKey(n, "target", path, [&](auto& v, auto k) {
+    if (auto b = r.boolean(v, k)) person.target = *b;
+  });
+  optionalKey(n, "height", path,
+              [&](auto& v, auto k) { setIf(person.height_m, r.number(v, k, {0.5, 2.5})); });
+  optionalKey(n, "clothes", path, [&](auto& v, auto k) {
+    if (v.IsMap()) {
+      readClothes(r, v, k, person.clothes);
+      return;
+    }
+    if (v.IsScalar() && v.Scalar().starts_with("same_as")) {
+      std::istringstream words(v.Scalar());
+      std::string keyword, other, extra;
+      words >> keyword >> other >> extra;
+      if (keyword == "same_as" && !other.empty() && extra.empty()) {
+        same_as.push_back({index, other, v.Mark(), k});
+        return;
+      }
+    }
+    r.report(v, k, "expected a map of colours or 'same_as <id>', got " + describe(v));
+  });
+  requiredKey(r, n, "start", path, [&](auto& v, auto k) {
+    if (auto xy = r.numbers(v, k, 2, "[x, y]")) person.start = {(*xy)[0], (*xy)[1]};
+  });
+  optionalKey(n, "heading_deg", path, [&](auto& v, auto k) {
+    if (auto h = r.number(v, k)) {
+      person.start_heading_rad = *h * kDegToRad;
+      person.has_start_heading = true;
+    }
+  });
+  optionalKey(n, "path", path, [&](auto& v, auto k) {
+    if (!r.isSequence(v, k)) return;
+    for (std::size_t i = 0; i < v.size(); ++i) readPathStep(r, v[i], indexKey(k, i), person.path);
+  });
+}
+
+void readPeople(Reader& r, const YAML::Node& n, const std::string& path,
+                std::vector<PersonConfig>& people) {
+  if (!r.isSequence(n, path)) return;
+  if (n.size() == 0) {
+    r.report(n, path, "needs at least one person (the target)");
+    return;
+  }
+  std::vector<SameAs> same_as;
+  std::map<std::string, std::size_t> by_id;
+  std::vector<std::string> targets;
+  people.resize(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = indexKey(path, i);
+    if (!r.isMap(n[i], key)) continue;
+    readPerson(r, n[i], key, people[i], i, same_as);
+    const std::string& id = people[i].id;
+    if (people[i].target) targets.push_back(id.empty() ? key : "'" + id + "'");
+    if (id.empty()) continue;
+    if (!by_id.emplace(id, i).second)
+      r.report(n[i]["id"], joinKey(key, "id"), "person id '" + id + "' is used twice");
+  }
+  if (targets.empty())
+    r.report(n, path, "no person has 'target: true'; exactly one must");
+  else if (targets.size() > 1)
+    r.report(n, path, "people " + joinList(targets) + " all have 'target: true'; exactly one may");
+
+  // Resolve same_as in dependency order so chains (c same_as b same_as a) work.
+  std::vector<bool> pending(people.size(), false);
+  for (const auto& s : same_as) pending[s.person] = true;
+  std::vector<const SameAs*> todo;
+  for (const auto& s : same_as) {
+    const auto it = by_id.find(s.other_id);
+    if (it == by_id.end()) {
+      std::vector<std::string> known;
+      for (const auto& [id, idx] : by_id) known.push_back(id);
+      r.report(s.mark, s.key, "same_as names unknown person '" + s.other_id +
+                                  "' (known: " + joinList(known) + ")");
+      pending[s.person] = false;
+    } else if (it->second == s.person) {
+      r.report(s.mark, s.key, "a person cannot wear the same clothes as itself");
+      pending[s.person] = false;
+    } else {
+      todo.push_back(&s);
+    }
+  }
+  for (bool progress = true; progress && !todo.empty();) {
+    progress = false;
+    for (auto it = todo.begin(); it != todo.end();) {
+      const std::size_t from = by_id.at((*it)->other_id);
+      if (pending[from]) {
+        ++it;
+        continue;
+      }
+      people[(*it)->person].clothes = people[from].clothes;
+      pending[(*it)->person] = false;
+      it = todo.erase(it);
+      progress = true;
+    }
+  }
+  for (const SameAs* s : todo)
+    r.report(s->mark, s->key, "same_as chain loops back on itself ('" + s->other_id + "')");
+}
+
+void readEvents(Reader& r, const YAML::Node& n, const std::string& path, double duration_s,
+                std::vector<LightEvent>& events) {
+  if (!r.isSequence(n, path)) return;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = indexKey(path, i);
+    const YAML::Node e = n[i];
+    if (!r.isMap(e, key)) continue;
+    r.checkKeys(e, key, {"at", "lights"});
+    LightEvent event;
+    bool ok = true;
+    requiredKey(r, e, "at", key, [&](auto& v, auto k) {
+      auto at = r.number(v, k, kNonNegative);
+      ok = ok && at.has_value();
+      if (!at) return;
+      if (duration_s > 0 && *at > duration_s) {
+        r.report(v, k, "the event at " + v.Scalar() + " s comes after the end of the run");
+        ok = false;
+      }
+      event.at_s = *at;
+    });
+    requiredKey(r, e, "lights", key, [&](auto& v, auto k) {
+      if (!r.isMap(v, k)) {
+        ok = false;
+        return;
+      }
+      r.checkKeys(v, k, {"intensity"});
+      requiredKey(r, v, "intensity", k, [&](auto& iv, auto ik) {
+        auto x = r.number(iv, ik, kNonNegative);
+        ok = ok && x.has_value();
+        setIf(event.intensity, x);
+      });
+    });
+    if (ok) events.push_back(event);
+  }
+}
+
+void readExpectations(Reader& r, const YAML::Node& n, const std::string& path, Expectations& ex) {
+  if (!r.isMap(n, path)) return;
+  r.checkKeys(n, path, {"following", "tracking", "safety"});
+  using Bound = std::pair<std::string_view, std::optional<double>*>;
+  auto group = [&](std::string_view name, std::initializer_list<std::string_view> keys,
+                   const std::vector<Bound>& bounds) {
+    optionalKey(n, name, path, [&](auto& g, auto gpath) {
+      if (!r.isMap(g, gpath)) return;
+      r.checkKeys(g, gpath, keys);
+      for (const auto& [key, slot] : bounds) {
+        // Fractions are bounded by 1; everything else is a count, a time or a distance.
+        const bool fraction = key.starts_with("precision") || key.starts_with("success") ||
+                              key.starts_with("auc") || key.starts_with("within");
+        optionalKey(g, key, gpath, [&](auto& v, auto k) {
+          if (auto x = r.number(v, k, fraction ? kUnit : kNonNegative)) *slot = *x;
+        });
+      }
+    });
+  };
+  auto& f = ex.following;
+  group("following",
+        {"distance_rms_error_max", "mean_distance_error_max", "min_distance_min",
+         "within_band_min"},
+        {{"distance_rms_error_max", &f.distance_rms_error_max},
+         {"mean_distance_error_max", &f.mean_distance_error_max},
+         {"min_distance_min", &f.min_distance_min},
+         {"within_band_min", &f.within_band_min}});
+  auto& t = ex.tracking;
+  group("tracking",
+        {"precision_20px_min", "precision_50px_min", "success_50_min", "auc_min",
+         "id_switches_max", "longest_loss_max_s", "loss_events_max", "reacquire_max_s"},
+        {{"precision_20px_min", &t.precision_20px_min},
+         {"precision_50px_min", &t.precision_50px_min},
+         {"success_50_min", &t.success_50_min},
+         {"auc_min", &t.auc_min},
+         {"id_switches_max", &t.id_switches_max},
+         {"longest_loss_max_s", &t.longest_loss_max_s},
+         {"loss_events_max", &t.loss_events_max},
+         {"reacquire_max_s", &t.reacquire_max_s}});
+  auto& s = ex.safety;
+  group("safety", {"collisions_max", "min_person_distance_min"},
+        {{"collisions_max", &s.collisions_max},
+         {"min_person_distance_min", &s.min_person_distance_min}});
+}
+
+ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
+  ScenarioSpec spec;
+  spec.file = r.file();
+  if (!root.IsDefined() || root.IsNull()) {
+    r.report(YAML::Mark::null_mark(), "", "the scenario file is empty");
+    return spec;
+  }
+  if (!r.isMap(root, "")) return spec;
+  r.checkKeys(root, "", {"name", "description", "seed", "duration", "settle", "world", "camera",
+                         "robot", "tracker", "controller", "people", "events", "expect"});
+
+  requiredKey(r, root, "name", "", [&](auto& v, auto k) {
+    if (auto s = r.string(v, k)) {
+      if (s->empty())
+        r.report(v, k, "must not be empty");
+      else
+        spec.name = *s;
+    }
+  });
+  optionalKey(root, "description", "", [&](auto& v, auto k) {
+    if (auto s = r.string(v, k)) spec.description = *s;
+  });
+  optionalKey(root, "seed", "", [&](auto& v, auto k) {
+    if (auto s = r.unsignedInteger(v, k)) spec.scene.seed = *s;
+  });
+  requiredKey(r, root, "duration", "",
+              [&](auto& v, auto k) { setIf(spec.duration_s, r.number(v, k, kPositive)); });
+  optionalKey(root, "settle", "", [&](auto& v, auto k) {
+    auto s = r.number(v, k, kNonNegative);
+    if (!s) return;
+    if (spec.duration_s > 0 && *s >= spec.duration_s)
+      r.report(v, k, "must be less than the duration (" + root["duration"].Scalar() + " s)");
+    spec.settle_s = *s;
+  });
+  requiredKey(r, root, "world", "", [&](auto& v, auto k) {
+    if (auto s = r.string(v, k)) {
+      if (s->empty())
+        r.report(v, k, "must not be empty");
+      else
+        spec.scene.world = *s;
+    }
+  });
+  optionalKey(root, "camera", "",
+              [&](auto& v, auto k) { readCamera(r, v, k, spec.scene.camera); });
+  bool robot_max_speed = false, controller_max_speed = false;
+  optionalKey(root, "robot", "",
+              [&](auto& v, auto k) { readRobot(r, v, k, spec.scene.robot, robot_max_speed); });
+  optionalKey(root, "tracker", "", [&](auto& v, auto k) { readTracker(r, v, k, spec.tracker); });
+  optionalKey(root, "controller", "", [&](auto& v, auto k) {
+    readController(r, v, k, spec.controller, controller_max_speed);
+  });
+  if (robot_max_speed && !controller_max_speed)
+    spec.controller.max_speed_mps = spec.scene.robot.max_speed_mps;
+  {
+    const YAML::Node c = root["controller"];
+    const bool has = c.IsDefined();
+    for (const auto& problem : spec.controller.validate())
+      r.report(has ? c.Mark() : root.Mark(), "controller", problem);
+  }
+  requiredKey(r, root, "people", "",
+              [&](auto& v, auto k) { readPeople(r, v, k, spec.scene.people); });
+  optionalKey(root, "events", "", [&](auto& v, auto k) {
+    readEvents(r, v, k, spec.duration_s, spec.scene.light_events);
+  });
+  optionalKey(root, "expect", "", [&](auto& v, auto k) { readExpectations(r, v, k, spec.expect); });
+  return spec;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::vector<std::string> problems)
+    : std::runtime_error([&] {
+        std::string text;
+        for (const auto& p : problems) text += (text.empty() ? "" : "\n") + p;
+        return text;
+      }()),
+      problems_(std::move(problems)) {}
+
+ScenarioSpec parseScenario(const std::string& yaml_text,
+                           const std::string& file_name_for_messages) {
+  Reader r(file_name_for_messages);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    r.report(e.mark, "", "malformed YAML: " + e.msg);
+    throw ScenarioError(r.problems());
+  }
+  ScenarioSpec spec;
+  try {
+    spec = readScenario(r, root);
+  } catch (const YAML::Exception& e) {
+    // A shape the checks above did not foresee; still say where.
+    r.report(e.mark, "", "cannot read: " + e.msg);
+  }
+  if (!r.ok()) throw ScenarioError(r.problems());
+  return spec;
+}
+
+ScenarioSpec loadScenario(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw ScenarioError({file.string() + ": cannot open scenario file (" +
+                         (std::filesystem::exists(file) ? "not readable" : "no such file") + ")"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError({file.string() + ": cannot read scenario file"});
+  ScenarioSpec spec = parseScenario(text.str(), file.string());
+  spec.file = file;
+  return spec;
+}
+
+std::string scenariosDir() {
+  if (const char* env = std::getenv("FOLLOWSIM_SCENARIOS_DIR"); env != nullptr && *env != '\0')
+    return env;
+  return FOLLOWSIM_DEFAULT_SCENARIOS_DIR;
+}
+
+}  // namespace followsim

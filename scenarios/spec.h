@@ -1,0 +1,110 @@
+#pragma once
+// The scenario file: a YAML description of one closed-loop run (scene, tracker, controller and
+// what the run is expected to achieve), read and validated before anything runs.
+//
+// Schema (every key is checked; an unknown key is an error). Units are SI unless a key says
+// otherwise; angles in the file are in degrees where the key says so (`yaw_deg` as the third
+// element of robot.start, `heading_deg`, `turn`, `rate_dps`) and stored here in radians.
+//
+//   name: str (required)        description: str          seed: uint (0)
+//   duration: s > 0 (required)  settle: s in [0, duration) (3)   world: str (required)
+//   camera: {width, height: int > 0; fovy_deg in (0, 180); baseline, mount_height: m > 0;
+//            rate_hz > 0; latency_ms >= 0; shadows: bool; antialias: int samples >= 0}
+//   robot: {start: [x, y, yaw_deg], max_speed: m/s > 0}
+//   tracker: {type: stereo|oracle|kcf|csrt|mil|boosting (or any registered tracker),
+//             oracle: {box_noise_px, range_noise_frac, latency_frames, dropout_prob,
+//                      dropout_frames, min_visible_fraction}}
+//   controller: {follow_distance, max_speed, max_reverse, max_accel, max_omega (rad/s),
+//                max_alpha (rad/s^2), safety_distance, slow_distance, distance_gain,
+//                heading_gain, lost_timeout, search_turn_rate (rad/s)}   -> FollowerParams
+//   people (required, non-empty, exactly one `target: true`):
+//     - {id: str (required, unique), target: bool, height: m in [0.5, 2.5],
+//        clothes: {shirt, pants, skin, hair, shoes: [r, g, b] in 0..1} | "same_as <id>",
+//        start: [x, y] (required), heading_deg,
+//        path: [{to: [x, y], speed: m/s > 0 (1.0)} | {wait: s} | {wait_until: s} |
+//               {turn: deg, rate_dps: > 0} | {squat: s > 0}]}
+//   events: [{at: s in [0, duration], lights: {intensity: >= 0}}]
+//   expect: {following: {...}, tracking: {...}, safety: {...}}  (see Expectations)
+//
+// robot.max_speed is also the controller's max_speed unless controller.max_speed is given.
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "control/follower.h"
+#include "sim/scene_config.h"
+#include "tracking/tracker.h"
+
+namespace followsim {
+
+// Which tracker the run uses, and the oracle's degradation when it is the oracle.
+struct TrackerSpec {
+  std::string type = "stereo";  // a name makeTracker() knows
+  OracleParams oracle;          // only read by the oracle
+};
+
+// Optional pass/fail bounds on the run's metrics (scenarios/metrics.h). An absent bound is not
+// checked. `_max` bounds pass when metric <= bound, `_min` bounds when metric >= bound.
+struct FollowingExpectations {
+  std::optional<double> distance_rms_error_max;   // m
+  std::optional<double> mean_distance_error_max;  // m, mean |distance - follow_distance|
+  std::optional<double> min_distance_min;         // m
+  std::optional<double> within_band_min;          // fraction 0..1 of ticks within ±0.5 m
+};
+struct TrackingExpectations {
+  std::optional<double> precision_20px_min;  // fraction 0..1
+  std::optional<double> precision_50px_min;  // fraction 0..1
+  std::optional<double> success_50_min;      // fraction 0..1
+  std::optional<double> auc_min;             // 0..1
+  std::optional<double> id_switches_max;     // count
+  std::optional<double> longest_loss_max_s;  // s
+  std::optional<double> loss_events_max;     // count
+  std::optional<double> reacquire_max_s;     // s
+};
+struct SafetyExpectations {
+  std::optional<double> collisions_max;           // contact episodes
+  std::optional<double> min_person_distance_min;  // m
+};
+struct Expectations {
+  FollowingExpectations following;
+  TrackingExpectations tracking;
+  SafetyExpectations safety;
+};
+
+// One scenario as read from its file.
+struct ScenarioSpec {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;  // where it was read from (or the name given to parseScenario)
+  double duration_s = 0;       // simulated time
+  double settle_s = 3;         // following metrics ignore the ticks before this time
+  SceneConfig scene;
+  TrackerSpec tracker;
+  FollowerParams controller;
+  Expectations expect;
+};
+
+// Every problem found in a scenario file, one per line, each "file:line:column: key 'k': what".
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+// Reads and validates a scenario file. Throws ScenarioError listing every problem, or naming the
+// path when the file cannot be read.
+ScenarioSpec loadScenario(const std::filesystem::path& file);
+// Same, from YAML text; file_name_for_messages prefixes every message and becomes spec.file.
+ScenarioSpec parseScenario(const std::string& yaml_text, const std::string& file_name_for_messages);
+
+// The folder holding the repository's scenario files: $FOLLOWSIM_SCENARIOS_DIR when set and not
+// empty, else the source tree's scenarios/ folder as configured at build time.
+std::string scenariosDir();
+
+}  // namespace followsim

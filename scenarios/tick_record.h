@@ -1,0 +1,33 @@
+#pragma once
+// What the closed loop knew at one camera tick: ground truth, the tracker's estimate and the
+// command. Recorders (timeline, metrics, video) observe a stream of these.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <opencv2/core/types.hpp>
+#include <string>
+#include <vector>
+
+#include "control/types.h"
+#include "sim/ground_truth.h"
+#include "tracking/types.h"
+
+namespace followsim {
+
+struct TickRecord {
+  std::int64_t index = 0;
+  double t_s = 0;
+  Eigen::Vector3d robot_W{0, 0, 0};     // x_m, y_m, yaw_rad of the robot base, world frame
+  Odometry odom;
+  std::vector<PersonTruth> people;      // in scenario order
+  int target = -1;                      // index into people
+  bool tracker_ran = false;             // false while latency holds the first frames back
+  TargetEstimate estimate;
+  VelocityCommand command;
+  std::string follower_mode;
+  double target_distance_m = 0;         // planar, robot base to target pelvis
+  double nearest_person_m = 0;          // planar, robot base to any pelvis
+  int contacts = 0;                     // robot contacts with people or walls at this tick
+};
+
+}  // namespace followsim

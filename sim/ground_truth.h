@@ -1,0 +1,32 @@
+#pragma once
+// Per-person labels for one camera tick, from the world state and the rendered instance masks.
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace followsim {
+
+class World;
+
+struct PersonTruth {
+  std::string id;
+  bool target = false;
+  Eigen::Vector3d p_W_pelvis{0, 0, 0};  // world frame, metres
+  Eigen::Vector3d p_C_pelvis{0, 0, 0};  // left camera frame (OpenCV axes), metres
+  double heading_rad = 0;               // world frame, counter-clockwise from +x
+  bool in_left = false;                 // some pixels visible in the left image
+  cv::Rect2d box_left;                  // visible box from the left instance mask, pixels
+  bool in_right = false;
+  cv::Rect2d box_right;
+  int pixels_left = 0;                  // visible pixel count in the left image
+  double visible_fraction = 0;          // 0..1: share of the body's skeleton points seen in the left image
+};
+
+// Labels every person; masks are StereoRenderer::renderInstances() output of this same state.
+// Without a right mask (empty), in_right and box_right stay unset.
+std::vector<PersonTruth> labelPeople(const World& world, const cv::Mat& mask_left,
+                                     const cv::Mat& mask_right);
+
+}  // namespace followsim

@@ -1,0 +1,87 @@
+#pragma once
+// What a scene is made of: the plain configuration the simulator is built from. The scenario
+// loader (scenarios/) fills it from YAML; sim/ never reads YAML itself.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace followsim {
+
+struct CameraConfig {
+  int width = 640;
+  int height = 480;
+  double fovy_deg = 60;
+  double baseline_m = 0.12;
+  double mount_height_m = 1.0;  // optical centres above the floor
+  double rate_hz = 15;          // camera and control rate
+  double latency_ms = 0;        // frames reach the tracker this late
+  bool shadows = false;         // off by default: they cost frame rate on llvmpipe
+  int antialias_samples = 0;    // MuJoCo offsamples; 0 = off (half the frame rate on llvmpipe)
+};
+
+struct RobotConfig {
+  Eigen::Vector3d start{0, 0, 0};  // x_m, y_m, yaw_rad in the world frame
+  double max_speed_mps = 1.2;
+};
+
+// Colours are RGB in 0..1.
+struct Clothes {
+  Eigen::Vector3d shirt{0.2, 0.3, 0.7};
+  Eigen::Vector3d pants{0.15, 0.15, 0.2};
+  Eigen::Vector3d skin{0.85, 0.65, 0.5};
+  Eigen::Vector3d hair{0.15, 0.1, 0.05};
+  Eigen::Vector3d shoes{0.08, 0.08, 0.08};
+};
+
+// One step of a person's scripted path, executed in order.
+struct WalkTo {
+  Eigen::Vector2d to{0, 0};  // world x, y, metres
+  double speed_mps = 1.0;
+};
+struct Wait {
+  double duration_s = 0;
+};
+struct WaitUntil {
+  double time_s = 0;  // simulation time; no-op when already past
+};
+struct Turn {
+  double angle_rad = 0;          // relative, counter-clockwise positive
+  double rate_radps = 1.5;
+};
+struct Squat {
+  double duration_s = 0;         // total time down and up again
+};
+using PathStep = std::variant<WalkTo, Wait, WaitUntil, Turn, Squat>;
+
+struct PersonConfig {
+  std::string id;
+  bool target = false;
+  double height_m = 1.75;
+  Clothes clothes;
+  Eigen::Vector2d start{0, 0};
+  // Heading at the start, world frame, counter-clockwise from +x. When has_start_heading is
+  // false the person faces its first waypoint (or +x when it has none).
+  double start_heading_rad = 0;
+  bool has_start_heading = false;
+  std::vector<PathStep> path;
+};
+
+// A change of the scene at a given time.
+struct LightEvent {
+  double at_s = 0;
+  double intensity = 1.0;  // factor on every light's diffuse colour as the world file sets it
+};
+
+struct SceneConfig {
+  std::string world = "hall";  // models/worlds/<world>.xml
+  CameraConfig camera;
+  RobotConfig robot;
+  std::vector<PersonConfig> people;
+  std::vector<LightEvent> light_events;
+  std::uint64_t seed = 0;
+};
+
+}  // namespace followsim

@@ -1,0 +1,346 @@
+#include "control/follower.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace followsim {
+namespace {
+
+constexpr double kDt = 1.0 / 15.0;  // the default camera and control rate
+constexpr double kPi = std::numbers::pi;
+
+// A differential-drive base that does exactly what it is told; its pose is the odometry.
+struct Unicycle {
+  double x = 0, y = 0, yaw = 0;
+  VelocityCommand last;
+
+  void apply(const VelocityCommand& c, double dt) {
+    x += c.v_mps * std::cos(yaw) * dt;
+    y += c.v_mps * std::sin(yaw) * dt;
+    yaw += c.omega_radps * dt;
+    last = c;
+  }
+  Odometry odom() const {
+    Odometry o;
+    o.x_m = x;
+    o.y_m = y;
+    o.yaw_rad = yaw;
+    o.v_mps = last.v_mps;
+    o.omega_radps = last.omega_radps;
+    return o;
+  }
+  Eigen::Vector2d position() const { return {x, y}; }
+};
+
+// The target as a perfect tracker would report it, given its position in the odometry frame.
+TargetInRobot seen(const Eigen::Vector2d& p_OT, const Unicycle& robot) {
+  TargetInRobot t;
+  t.seen = true;
+  t.has_position = true;
+  t.state = TrackState::kTracking;
+  t.confidence = 1;
+  t.p_RT = Eigen::Rotation2Dd(-robot.yaw) * (p_OT - robot.position());
+  return t;
+}
+
+TargetInRobot unseen() { return {}; }
+
+double bearingTo(const Eigen::Vector2d& p_OT, const Unicycle& robot) {
+  const Eigen::Vector2d r = Eigen::Rotation2Dd(-robot.yaw) * (p_OT - robot.position());
+  return std::atan2(r.y(), r.x());
+}
+
+double wrap(double a) { return std::remainder(a, 2 * kPi); }
+
+// Records every command and checks the limits on each step.
+struct LimitChecker {
+  FollowerParams p;
+  VelocityCommand prev;
+  int steps = 0;
+  void check(const VelocityCommand& c) {
+    constexpr double eps = 1e-9;
+    EXPECT_LE(c.v_mps, p.max_speed_mps + eps) << "step " << steps;
+    EXPECT_GE(c.v_mps, -p.max_reverse_mps - eps) << "step " << steps;
+    EXPECT_LE(std::abs(c.omega_radps), p.max_omega_radps + eps) << "step " << steps;
+    EXPECT_LE(std::abs(c.v_mps - prev.v_mps), p.max_accel_mps2 * kDt + eps) << "step " << steps;
+    EXPECT_LE(std::abs(c.omega_radps - prev.omega_radps), p.max_alpha_radps2 * kDt + eps)
+        << "step " << steps;
+    prev = c;
+    ++steps;
+  }
+};
+
+void expectSteadyFollowing(const Eigen::Vector2d& start, double heading) {
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  const Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
+  const double speed = 1.0;
+  double worst = 0;
+  for (int k = 0; k < 30 * 15; ++k) {
+    const double t = k * kDt;
+    const Eigen::Vector2d target = start + speed * t * dir;
+    const auto cmd = follower.step(seen(target, robot), robot.odom(), kDt);
+    EXPECT_EQ(follower.mode(), FollowerMode::kFollowing);
+    robot.apply(cmd, kDt);
+    if (t > 15.0) {
+      const double d = (start + speed * (t + kDt) * dir - robot.position()).norm();
+      worst = std::max(worst, std::abs(d - p.follow_distance_m));
+    }
+  }
+  EXPECT_LT(worst, 0.15) << "worst distance error over the last 15 s";
+}
+
+TEST(Follower, HoldsFollowDistanceBehindTargetWalkingStraight) {
+  expectSteadyFollowing({2.0, 0.0}, 0.0);
+}
+
+TEST(Follower, HoldsFollowDistanceBehindTargetWalkingAcross) {
+  // Starts off to the side and walks at an angle to the robot's heading.
+  expectSteadyFollowing({2.0, 1.0}, 0.6);
+}
+
+TEST(Follower, NeverExceedsSpeedAccelerationOrTurnRateLimits) {
+  const FollowerParams p;
+  Follower follower(p);
+  LimitChecker limits{p};
+  Unicycle robot;
+  // A target that walks a wide circle, jumps behind the robot, disappears, and comes back:
+  // every step change the controller can see.
+  for (int k = 0; k < 60 * 15; ++k) {
+    const double t = k * kDt;
+    Eigen::Vector2d target = Eigen::Vector2d(3, 0) + 3.0 * Eigen::Vector2d(std::sin(t / 3),
+                                                                           1 - std::cos(t / 3));
+    TargetInRobot obs = seen(target, robot);
+    if (t > 20 && t < 21) obs = seen(robot.position() - Eigen::Vector2d(4, 0), robot);
+    if (t > 30 && t < 36) obs = unseen();
+    // Keep clear of the safety stop, which deliberately overrides the acceleration limit.
+    if (obs.has_position) {
+      ASSERT_GT(obs.p_RT.norm(), p.slow_distance_m) << "t = " << t;
+    }
+    const auto cmd = follower.step(obs, robot.odom(), kDt);
+    limits.check(cmd);
+    robot.apply(cmd, kDt);
+  }
+}
+
+TEST(Follower, StopsInsideSafetyDistance) {
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  // Get going at full speed behind a target far ahead.
+  VelocityCommand cmd;
+  for (int k = 0; k < 45; ++k) {
+    cmd = follower.step(seen(robot.position() + Eigen::Vector2d(8, 0), robot), robot.odom(), kDt);
+    robot.apply(cmd, kDt);
+  }
+  ASSERT_NEAR(cmd.v_mps, p.max_speed_mps, 1e-9);
+  // The target steps in front of the robot, 0.5 m ahead.
+  bool reversed = false;
+  for (int k = 0; k < 30; ++k) {
+    cmd = follower.step(seen(robot.position() + Eigen::Vector2d(0.5, 0), robot), robot.odom(),
+                        kDt);
+    EXPECT_LE(cmd.v_mps, 0.0) << "step " << k;
+    reversed |= cmd.v_mps < 0;
+    robot.apply(cmd, kDt);
+  }
+  EXPECT_TRUE(reversed) << "it should back away from a target that close";
+}
+
+TEST(Follower, SlowsDownBetweenSlowAndSafetyDistance) {
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  VelocityCommand cmd;
+  for (int k = 0; k < 45; ++k) {
+    cmd = follower.step(seen(robot.position() + Eigen::Vector2d(8, 0), robot), robot.odom(), kDt);
+    robot.apply(cmd, kDt);
+  }
+  // Halfway between safety and slow distance: at most half of max speed.
+  const double d = 0.5 * (p.safety_distance_m + p.slow_distance_m);
+  cmd = follower.step(seen(robot.position() + Eigen::Vector2d(d, 0), robot), robot.odom(), kDt);
+  EXPECT_LE(cmd.v_mps, 0.5 * p.max_speed_mps + 1e-9);
+}
+
+TEST(Follower, TurnsLeftBeforeDrivingToTargetAtRightAngle) {
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  const Eigen::Vector2d target(0, 3);  // 90 degrees to the left, 3 m away
+  auto cmd = follower.step(seen(target, robot), robot.odom(), kDt);
+  EXPECT_GT(cmd.omega_radps, 0.0);
+  EXPECT_LT(std::abs(cmd.v_mps), 0.05);
+  robot.apply(cmd, kDt);
+  for (int k = 0; k < 10 * 15; ++k) {
+    const double bearing = bearingTo(target, robot);
+    cmd = follower.step(seen(target, robot), robot.odom(), kDt);
+    // No more forward speed than the bearing allows (cos of the bearing).
+    EXPECT_LE(cmd.v_mps, p.max_speed_mps * std::max(0.0, std::cos(bearing)) + 1e-9) << k;
+    EXPECT_GE(cmd.omega_radps, -0.05) << "should never turn right, step " << k;
+    robot.apply(cmd, kDt);
+  }
+  EXPECT_NEAR(bearingTo(target, robot), 0.0, 0.05);
+  EXPECT_NEAR((target - robot.position()).norm(), p.follow_distance_m, 0.05);
+}
+
+TEST(Follower, LostTargetDrivesToLastSeenThenTurnsToItsHeadingThenStops) {
+  const FollowerParams p;
+  Follower follower(p);
+  LimitChecker limits{p};
+  Unicycle robot;
+  // The target walks ahead along +x, turns left to walk along +y, then vanishes.
+  auto targetAt = [](double t) -> Eigen::Vector2d {
+    if (t < 6.0) return {2.0 + t, 0.0};
+    return {8.0, t - 6.0};
+  };
+  const int seen_steps = static_cast<int>(7.2 * 15);
+  Eigen::Vector2d last_seen;
+  for (int k = 0; k < seen_steps; ++k) {
+    last_seen = targetAt(k * kDt);
+    const auto cmd = follower.step(seen(last_seen, robot), robot.odom(), kDt);
+    limits.check(cmd);
+    robot.apply(cmd, kDt);
+  }
+  ASSERT_EQ(follower.mode(), FollowerMode::kFollowing);
+  // Seen from the robot the target was up and to the left, well short of straight left.
+  ASSERT_LT(wrap(robot.yaw + bearingTo(last_seen, robot)), kPi / 2 - 0.4);
+
+  const double stop_radius = std::max(0.5 * p.follow_distance_m, p.safety_distance_m);
+  const int timeout_steps = static_cast<int>(std::ceil(p.lost_timeout_s / kDt - 1e-9));
+  std::vector<FollowerMode> modes;
+  double distance_when_turning = -1;
+  double sweep_start_yaw = 100;  // yaw when the turn settles and the slow sweep begins
+  double previous_distance = 1e9;
+  for (int k = 0; k < timeout_steps + 30; ++k) {
+    const auto cmd = follower.step(unseen(), robot.odom(), kDt);
+    limits.check(cmd);
+    const FollowerMode m = follower.mode();
+    if (modes.empty() || modes.back() != m) modes.push_back(m);
+    const double distance = (last_seen - robot.position()).norm();
+    if (m == FollowerMode::kGoingToLastSeen) {
+      EXPECT_LE(distance, previous_distance + 1e-9) << "moving away from the last-seen point";
+      previous_distance = distance;
+    }
+    if (m == FollowerMode::kTurningToHeading) {
+      if (distance_when_turning < 0) distance_when_turning = distance;
+      if (sweep_start_yaw > 10 &&
+          std::abs(std::abs(cmd.omega_radps) - p.search_turn_rate_radps) < 1e-9)
+        sweep_start_yaw = robot.yaw;
+    }
+    // The loss starts on step 0, so step timeout_steps is the first one lost_timeout_s later.
+    if (k < timeout_steps) {
+      EXPECT_NE(m, FollowerMode::kStopped) << "stopped early, step " << k;
+    } else {
+      EXPECT_EQ(m, FollowerMode::kStopped) << "step " << k;
+    }
+    robot.apply(cmd, kDt);
+  }
+  const std::vector<FollowerMode> expected{FollowerMode::kGoingToLastSeen,
+                                           FollowerMode::kTurningToHeading,
+                                           FollowerMode::kStopped};
+  EXPECT_EQ(modes, expected);
+  EXPECT_NEAR(distance_when_turning, stop_radius, 0.1);
+  // It faced the way the target was walking (+y) before sweeping, not where it last saw it.
+  EXPECT_NEAR(wrap(sweep_start_yaw - kPi / 2), 0.0, 0.2) << "sweep began at yaw " << sweep_start_yaw;
+  EXPECT_EQ(robot.last.v_mps, 0.0);
+  EXPECT_EQ(robot.last.omega_radps, 0.0);
+  // Stopped where it reached, short of the last-seen point.
+  EXPECT_NEAR((last_seen - robot.position()).norm(), stop_radius, 0.1);
+}
+
+TEST(Follower, LostStandingTargetIsLookedForAlongItsLastBearing) {
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  const Eigen::Vector2d target(4, 2);
+  for (int k = 0; k < 10 * 15; ++k)
+    robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
+  const double last_bearing = std::atan2(target.y() - robot.y, target.x() - robot.x);
+  double sweep_start_yaw = 100;
+  for (int k = 0; k < 5 * 15 && sweep_start_yaw > 10; ++k) {
+    const auto cmd = follower.step(unseen(), robot.odom(), kDt);
+    if (follower.mode() == FollowerMode::kTurningToHeading &&
+        std::abs(std::abs(cmd.omega_radps) - p.search_turn_rate_radps) < 1e-9)
+      sweep_start_yaw = robot.yaw;
+    robot.apply(cmd, kDt);
+  }
+  EXPECT_NEAR(wrap(sweep_start_yaw - last_bearing), 0.0, 0.15);
+}
+
+TEST(Follower, ReturnsToFollowingWhenTargetReappears) {
+  Follower follower{FollowerParams{}};
+  Unicycle robot;
+  const Eigen::Vector2d target(3, 0);
+  for (int k = 0; k < 15; ++k) robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
+  robot.apply(follower.step(unseen(), robot.odom(), kDt), kDt);
+  EXPECT_EQ(follower.mode(), FollowerMode::kGoingToLastSeen);
+  follower.step(seen(target, robot), robot.odom(), kDt);
+  EXPECT_EQ(follower.mode(), FollowerMode::kFollowing);
+}
+
+TEST(Follower, TreatsTrackerPredictionAsNotSeen) {
+  Follower follower{FollowerParams{}};
+  Unicycle robot;
+  for (int k = 0; k < 15; ++k)
+    robot.apply(follower.step(seen({3, 0}, robot), robot.odom(), kDt), kDt);
+  TargetInRobot coasting = seen({3, 1}, robot);
+  coasting.seen = false;
+  coasting.state = TrackState::kOccluded;
+  follower.step(coasting, robot.odom(), kDt);
+  EXPECT_EQ(follower.mode(), FollowerMode::kGoingToLastSeen);
+}
+
+TEST(Follower, StaysStoppedWhenTargetNeverSeen) {
+  Follower follower{FollowerParams{}};
+  for (int k = 0; k < 30; ++k) {
+    const auto cmd = follower.step(unseen(), {}, kDt);
+    EXPECT_EQ(follower.mode(), FollowerMode::kStopped);
+    EXPECT_EQ(cmd.v_mps, 0.0);
+    EXPECT_EQ(cmd.omega_radps, 0.0);
+  }
+}
+
+TEST(Follower, RejectsNonPositiveTimeStep) {
+  Follower follower{FollowerParams{}};
+  EXPECT_THROW(follower.step(unseen(), {}, 0.0), std::invalid_argument);
+  EXPECT_THROW(follower.step(unseen(), {}, -0.1), std::invalid_argument);
+}
+
+TEST(Follower, ConstructorThrowsOnInvalidParams) {
+  FollowerParams p;
+  p.max_speed_mps = 0;
+  EXPECT_THROW(Follower{p}, std::invalid_argument);
+}
+
+TEST(FollowerParams, DefaultsAreValid) { EXPECT_TRUE(FollowerParams{}.validate().empty()); }
+
+TEST(FollowerParams, ValidateReportsEveryProblemAtOnce) {
+  FollowerParams p;
+  p.max_speed_mps = -1;
+  p.max_alpha_radps2 = 0;
+  p.safety_distance_m = 2.0;  // beyond follow_distance_m = 1.5
+  p.slow_distance_m = 3.0;    // outside [safety, follow]
+  const auto problems = p.validate();
+  ASSERT_EQ(problems.size(), 4u);
+  std::string all;
+  for (const auto& line : problems) all += line + "\n";
+  for (const char* name : {"max_speed_mps", "max_alpha_radps2", "safety_distance_m",
+                           "slow_distance_m"})
+    EXPECT_NE(all.find(name), std::string::npos) << name << " not reported in:\n" << all;
+}
+
+TEST(FollowerMode, ToStringNamesEachMode) {
+  EXPECT_EQ(toString(FollowerMode::kFollowing), "following");
+  EXPECT_EQ(toString(FollowerMode::kGoingToLastSeen), "going_to_last_seen");
+  EXPECT_EQ(toString(FollowerMode::kTurningToHeading), "turning_to_heading");
+  EXPECT_EQ(toString(FollowerMode::kStopped), "stopped");
+}
+
+}  // namespace
+}  // namespace followsim

@@ -1,0 +1,23 @@
+#pragma once
+// The subcommands of `followsim`; each registers itself on the CLI11 app and runs from its callback.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace followsim::tools {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitExpectationFailed = 1;
+inline constexpr int kExitBadInput = 2;
+
+void registerRun(CLI::App& app);
+void registerSnapshot(CLI::App& app);
+void registerBench(CLI::App& app);
+
+// Exit code set by the subcommand that ran.
+int lastExitCode();
+// Runs a subcommand body: sets its exit code, or prints an exception and sets kExitBadInput.
+void guarded(const std::function<int()>& body);
+void setExitCode(int code);
+
+}  // namespace followsim::tools

@@ -1,0 +1,125 @@
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <fstream>
+
+#include "scenarios/metrics.h"
+#include "scenarios/recorders.h"
+#include "scenarios/runner.h"
+#include "scenarios/spec.h"
+#include "tools/commands.h"
+
+namespace followsim::tools {
+
+namespace {
+int g_exit = kExitOk;
+
+struct RunArgs {
+  std::string scenario;
+  std::string tracker;
+  std::string out;
+  long long seed = -1;
+  bool video = false;
+};
+
+void writeJson(const nlohmann::json& j, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  out << j.dump(2) << "\n";
+  if (!out) throw OutputError("cannot write " + file.string());
+}
+
+std::string fmtOr(double v, const char* f, const char* none = "n/a") {
+  return std::isfinite(v) ? fmt::format(fmt::runtime(f), v) : std::string(none);
+}
+
+int runScenario(const RunArgs& args) {
+  const ScenarioSpec spec = loadScenario(args.scenario);
+  RunOptions options;
+  options.tracker = args.tracker;
+  if (args.seed >= 0) options.seed = static_cast<std::uint64_t>(args.seed);
+  const std::filesystem::path out = args.out.empty() ? std::filesystem::path("runs") / spec.name : std::filesystem::path(args.out);
+  prepareOutputDir(out);
+
+  Runner runner(spec, options);
+  TimelineRecorder timeline(out / "timeline.csv");
+  ProgressLine progress;
+  std::unique_ptr<VideoRecorder> video;
+  runner.addObserver(timeline);
+  runner.addObserver(progress);
+  if (args.video) {
+    video = std::make_unique<VideoRecorder>(out / "video.mp4");
+    runner.addObserver(*video);
+  }
+  const RunResult result = runner.run();
+  progress.finish();
+
+  const Metrics metrics = computeMetrics(result.ticks, result.spec);
+  const auto checks = evaluate(metrics, result.spec.expect);
+  nlohmann::json j;
+  j["scenario"] = result.spec.name;
+  j["tracker"] = result.spec.tracker.type;
+  j["seed"] = result.spec.scene.seed;
+  j["metrics"] = toJson(metrics);
+  j["expectations"] = toJson(checks);
+  bool passed = true;
+  for (const auto& c : checks) passed = passed && c.passed;
+  j["passed"] = passed;
+  writeJson(j, out / "metrics.json");
+  writeCostJson(result, out / "cost.json");
+  writeCurvePlots(metrics, out, result.spec.name + " (" + result.spec.tracker.type + ")");
+
+  const auto& f = metrics.following;
+  const auto& t = metrics.tracking;
+  std::cout << fmt::format("{} ({} tracker{}), {:.1f} s simulated in {:.1f} s ({:.2f}x real time)\n",
+                           result.spec.name, result.spec.tracker.type,
+                           result.spec.tracker.type == "oracle" ? ": ground truth, not vision" : "",
+                           result.cost.sim_s, result.cost.wall_s,
+                           result.cost.sim_s / std::max(1e-9, result.cost.wall_s));
+  std::cout << fmt::format("  following: mean distance {} m, RMS error {} m, min {} m, within ±0.5 m {}\n",
+                           fmtOr(f.mean_distance_m, "{:.2f}"), fmtOr(f.rms_error_m, "{:.3f}"),
+                           fmtOr(f.min_distance_m, "{:.2f}"), fmtOr(f.within_band_frac, "{:.2f}"));
+  std::cout << fmt::format("  target loss: {} events, {} s in all, longest {} s; id switches {}\n",
+                           t.loss_events, fmtOr(t.total_loss_s, "{:.2f}"),
+                           fmtOr(t.longest_loss_s, "{:.2f}"), t.id_switches);
+  std::cout << fmt::format("  tracking: precision@20px {}, precision@50px {}, success@0.5 {}, AUC {}\n",
+                           fmtOr(t.precision_20px, "{:.3f}"), fmtOr(t.precision_50px, "{:.3f}"),
+                           fmtOr(t.success_50, "{:.3f}"), fmtOr(t.auc, "{:.3f}"));
+  std::cout << fmt::format("  safety: {} collisions, nearest person {} m\n", metrics.safety.collisions,
+                           fmtOr(metrics.safety.min_person_distance_m, "{:.2f}"));
+  for (const auto& c : checks) std::cout << "  " << describe(c) << "\n";
+  std::cout << fmt::format("{}: outputs in {}\n", passed ? "PASSED" : "FAILED", out.string());
+  return passed ? kExitOk : kExitExpectationFailed;
+}
+
+}  // namespace
+
+int lastExitCode() { return g_exit; }
+void setExitCode(int code) { g_exit = code; }
+
+// Runs `body`, turning any exception into a message on stderr and the bad-input exit code.
+void guarded(const std::function<int()>& body) {
+  try {
+    setExitCode(body());
+  } catch (const ScenarioError& e) {
+    std::cerr << "error: invalid scenario:\n" << e.what() << "\n";
+    setExitCode(kExitBadInput);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    setExitCode(kExitBadInput);
+  }
+}
+
+void registerRun(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run one scenario headless; write metrics.json, cost.json, timeline.csv");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
+  cmd->add_option("--tracker", args->tracker, "override the scenario's tracker (oracle = ground truth)");
+  cmd->add_option("--out", args->out, "output folder (default runs/<scenario name>)");
+  cmd->add_option("--seed", args->seed, "override the scenario's seed");
+  cmd->add_flag("--video", args->video, "also write video.mp4 with the estimate and ground truth drawn");
+  cmd->callback([args] { guarded([args] { return runScenario(*args); }); });
+}
+
+}  // namespace followsim::tools

@@ -1,0 +1,50 @@
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "scenarios/recorders.h"
+#include "scenarios/runner.h"
+#include "scenarios/spec.h"
+#include "tools/commands.h"
+
+namespace followsim::tools {
+
+namespace {
+struct SnapshotArgs {
+  std::string scenario;
+  double at_s = 0;
+  std::string out;
+  std::string tracker;
+};
+
+int snapshot(const SnapshotArgs& args) {
+  const ScenarioSpec spec = loadScenario(args.scenario);
+  if (args.at_s < 0 || args.at_s > spec.duration_s)
+    throw std::invalid_argument(fmt::format("--at {} s lies outside the scenario's 0..{} s",
+                                            args.at_s, spec.duration_s));
+  prepareOutputDir(args.out);
+  RunOptions options;
+  options.tracker = args.tracker;
+  options.stop_at_s = args.at_s;
+  Runner runner(spec, options);
+  SnapshotRecorder recorder(args.out, args.at_s);
+  runner.addObserver(recorder);
+  runner.run();
+  if (!recorder.written()) throw std::runtime_error("no camera tick reached --at " + std::to_string(args.at_s));
+  std::cout << fmt::format("snapshot of {} at {:.3f} s in {}\n", spec.name, args.at_s, args.out);
+  return kExitOk;
+}
+}  // namespace
+
+void registerSnapshot(CLI::App& app) {
+  auto args = std::make_shared<SnapshotArgs>();
+  auto* cmd = app.add_subcommand(
+      "snapshot", "Write the stereo pair, depth, instance mask, labels and calibration at time T");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
+  cmd->add_option("--at", args->at_s, "simulation time, s")->required();
+  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->add_option("--tracker", args->tracker, "override the scenario's tracker for the run up to T");
+  cmd->callback([args] { guarded([args] { return snapshot(*args); }); });
+}
+
+}  // namespace followsim::tools

@@ -1,0 +1,11 @@
+add_library(followsim_tracking STATIC
+  camera_model.cc
+  types.cc
+  tracker.cc
+  trackers.cc
+  oracle_tracker.cc
+)
+add_library(followsim::tracking ALIAS followsim_tracking)
+target_include_directories(followsim_tracking PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(followsim_tracking PUBLIC ${OpenCV_LIBS} Eigen3::Eigen)
+followsim_warnings(followsim_tracking)

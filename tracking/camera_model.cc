@@ -1,0 +1,69 @@
+#include "tracking/camera_model.h"
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/core.hpp>
+#include <stdexcept>
+
+namespace followsim {
+
+CameraIntrinsics CameraIntrinsics::fromFovy(int width, int height, double fovy_deg) {
+  CameraIntrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * std::numbers::pi / 180.0);
+  k.fx = k.fy;
+  // The image centre lies on the border between the two middle pixels.
+  k.cx = 0.5 * width - 0.5;
+  k.cy = 0.5 * height - 0.5;
+  return k;
+}
+
+Eigen::Vector2d CameraIntrinsics::project(const Eigen::Vector3d& p_C) const {
+  return {fx * p_C.x() / p_C.z() + cx, fy * p_C.y() / p_C.z() + cy};
+}
+
+Eigen::Vector3d CameraIntrinsics::backproject(double u, double v, double z_m) const {
+  return {(u - cx) / fx * z_m, (v - cy) / fy * z_m, z_m};
+}
+
+void StereoCalibration::save(const std::filesystem::path& file) const {
+  cv::FileStorage fs;
+  bool opened = false;
+  try {
+    opened = fs.open(file.string(), cv::FileStorage::WRITE);
+  } catch (const cv::Exception&) {
+    opened = false;
+  }
+  if (!opened) throw std::runtime_error("cannot write calibration file " + file.string());
+  fs << "width" << intrinsics.width << "height" << intrinsics.height;
+  fs << "fx" << intrinsics.fx << "fy" << intrinsics.fy;
+  fs << "cx" << intrinsics.cx << "cy" << intrinsics.cy;
+  fs << "baseline" << baseline_m;
+}
+
+StereoCalibration StereoCalibration::load(const std::filesystem::path& file) {
+  cv::FileStorage fs;
+  bool opened = false;
+  try {
+    opened = fs.open(file.string(), cv::FileStorage::READ);
+  } catch (const cv::Exception&) {
+    opened = false;
+  }
+  if (!opened) throw std::runtime_error("cannot read calibration file " + file.string());
+  StereoCalibration c;
+  for (const char* key : {"width", "height", "fx", "fy", "cx", "cy", "baseline"}) {
+    if (fs[key].empty())
+      throw std::runtime_error("calibration file " + file.string() + " lacks key '" + key + "'");
+  }
+  fs["width"] >> c.intrinsics.width;
+  fs["height"] >> c.intrinsics.height;
+  fs["fx"] >> c.intrinsics.fx;
+  fs["fy"] >> c.intrinsics.fy;
+  fs["cx"] >> c.intrinsics.cx;
+  fs["cy"] >> c.intrinsics.cy;
+  fs["baseline"] >> c.baseline_m;
+  return c;
+}
+
+}  // namespace followsim

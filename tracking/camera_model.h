@@ -1,0 +1,43 @@
+#pragma once
+// Camera frame convention (as OpenCV): x right, y down, z forward, metres. Pixel (0, 0) is the
+// centre of the top-left pixel. The left camera is the reference camera; the right camera is the
+// left one translated by +baseline_m along its x axis (parallel optical axes, same intrinsics).
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+
+namespace followsim {
+
+struct CameraIntrinsics {
+  int width = 640;
+  int height = 480;
+  double fx = 0, fy = 0;  // focal lengths, pixels
+  double cx = 0, cy = 0;  // principal point, pixels
+
+  // A pinhole camera with square pixels and a centred principal point, as MuJoCo renders it
+  // for a vertical field of view of fovy_deg.
+  static CameraIntrinsics fromFovy(int width, int height, double fovy_deg);
+
+  // Pixel of a point in this camera's frame; z must be positive.
+  Eigen::Vector2d project(const Eigen::Vector3d& p_C) const;
+  // Point in this camera's frame at depth z_m (along the optical axis) seen at pixel (u, v).
+  Eigen::Vector3d backproject(double u, double v, double z_m) const;
+};
+
+struct StereoCalibration {
+  CameraIntrinsics intrinsics;  // shared by both cameras
+  double baseline_m = 0.12;
+
+  double disparityPx(double depth_m) const { return intrinsics.fx * baseline_m / depth_m; }
+  double depthFromDisparity(double disparity_px) const {
+    return intrinsics.fx * baseline_m / disparity_px;
+  }
+
+  // OpenCV FileStorage YAML with fx, fy, cx, cy, baseline, width, height.
+  // Throws std::runtime_error naming the file when it cannot be written or read.
+  void save(const std::filesystem::path& file) const;
+  static StereoCalibration load(const std::filesystem::path& file);
+};
+
+}  // namespace followsim

@@ -1,0 +1,35 @@
+// The registry of trackers: adding one is one file plus one line here.
+#include <stdexcept>
+
+#include "tracking/oracle_tracker.h"
+#include "tracking/tracker.h"
+
+namespace followsim {
+
+namespace {
+struct Entry {
+  const char* name;
+  std::unique_ptr<Tracker> (*make)(const TrackerContext&);
+};
+const Entry kTrackers[] = {
+    {"oracle", [](const TrackerContext& c) -> std::unique_ptr<Tracker> {
+       return std::make_unique<OracleTracker>(c);
+     }},
+};
+}  // namespace
+
+std::vector<std::string> trackerNames() {
+  std::vector<std::string> names;
+  for (const auto& e : kTrackers) names.emplace_back(e.name);
+  return names;
+}
+
+std::unique_ptr<Tracker> makeTracker(const std::string& name, const TrackerContext& context) {
+  for (const auto& e : kTrackers)
+    if (name == e.name) return e.make(context);
+  std::string known;
+  for (const auto& n : trackerNames()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown tracker '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace followsim
