@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <cstdlib>
 
 namespace followsim {
 namespace {
@@ -102,7 +101,7 @@ PersonPose poseInPersonFrame(const PersonShape& sh, const PersonState& st) {
     const double elbow_flex = (12 + w * (8 + 0.5 * std::max(arm_swing, 0.0)) + 25 * squat) * kDeg;
     upper_arm.pos = torso.pos + torso.quat * Vector3d(0, sign * sh.shoulder_half_width_m,
                                                       sh.torso_length_m - sh.shoulder_below_neck_m);
-    upper_arm.quat = rotZ(torso_yaw) * rotX(sign * (getenv("FS_ABD") ? atof(getenv("FS_ABD")) : 4) * kDeg) * rotY(-shoulder_flex);
+    upper_arm.quat = rotZ(torso_yaw) * rotX(sign * 7 * kDeg) * rotY(-shoulder_flex);
     lower_arm.pos = upper_arm.pos + upper_arm.quat * Vector3d(0, 0, -sh.upper_arm_length_m);
     lower_arm.quat = upper_arm.quat * rotY(-elbow_flex);
   }
@@ -177,18 +176,18 @@ PersonShape PersonShape::fromHeight(double height_m) {
   s.foot_length_m = 0.152 * h;
   s.heel_length_m = 0.035 * h;
   s.foot_half_width_m = 0.0275 * h;
-  s.thigh_radius_m = 0.049 * h;
-  s.knee_radius_m = 0.036 * h;
-  s.calf_radius_m = 0.034 * h;
-  s.ankle_radius_m = 0.027 * h;
+  s.thigh_radius_m = 0.063 * h;
+  s.knee_radius_m = 0.046 * h;
+  s.calf_radius_m = 0.044 * h;
+  s.ankle_radius_m = 0.034 * h;
 
-  s.pelvis_semi_axes_m = Vector3d(0.062, 0.099, 0.065) * h;
+  s.pelvis_semi_axes_m = Vector3d(0.065, 0.104, 0.065) * h;
   s.pelvis_centre_z_m = 0.030 * h;
   s.lumbar_above_hip_m = 0.070 * h;
   s.torso_length_m = (0.830 - 0.600) * h;
-  s.chest_semi_axes_m = Vector3d(0.062, 0.108, 0.090) * h;
+  s.chest_semi_axes_m = Vector3d(0.065, 0.113, 0.090) * h;
   s.chest_centre_z_m = 0.150 * h;
-  s.waist_semi_axes_m = Vector3d(0.056, 0.090, 0.100) * h;
+  s.waist_semi_axes_m = Vector3d(0.059, 0.095, 0.100) * h;
   s.waist_centre_z_m = 0.060 * h;
 
   s.shoulder_half_width_m = 0.100 * h;
@@ -196,23 +195,14 @@ PersonShape PersonShape::fromHeight(double height_m) {
   s.upper_arm_length_m = 0.186 * h;
   s.forearm_length_m = 0.146 * h;
   s.hand_length_m = 0.108 * h;
-  s.upper_arm_radius_m = 0.025 * h;
-  s.forearm_radius_m = 0.020 * h;
-  s.hand_radius_m = 0.017 * h;
+  s.upper_arm_radius_m = 0.035 * h;
+  s.forearm_radius_m = 0.028 * h;
+  s.hand_radius_m = 0.020 * h;
 
   s.neck_length_m = (0.870 - 0.830) * h;
-  s.neck_radius_m = 0.032 * h;
-  s.head_semi_axes_m = Vector3d(0.060, 0.050, 0.065) * h;
-  s.head_centre_z_m = (1.0 - 0.830 - 0.065) * h;
-  if (const char* g = getenv("FS_GIRTH")) {  // EXPERIMENT
-    const double k = atof(g);
-    const double ka = getenv("FS_ARM") ? atof(getenv("FS_ARM")) : k;
-    for (double* r : {&s.thigh_radius_m, &s.knee_radius_m, &s.calf_radius_m, &s.ankle_radius_m}) *r *= k;
-    for (double* r : {&s.upper_arm_radius_m, &s.forearm_radius_m}) *r *= ka;
-    const double kt = getenv("FS_TRUNK") ? atof(getenv("FS_TRUNK")) : k;
-    s.pelvis_semi_axes_m *= kt; s.chest_semi_axes_m.x() *= kt; s.chest_semi_axes_m.y() *= kt; s.waist_semi_axes_m.x() *= kt; s.waist_semi_axes_m.y() *= kt;
-  }
-  if (const char* g = getenv("FS_HEAD")) s.head_semi_axes_m *= atof(g);
+  s.neck_radius_m = 0.036 * h;
+  s.head_semi_axes_m = Vector3d(0.062, 0.053, 0.066) * h;
+  s.head_centre_z_m = (1.0 - 0.830 - 0.066) * h;
   return s;
 }
 
@@ -320,23 +310,21 @@ std::string personMjcf(const PersonConfig& config, const std::string& name_prefi
         const double hc = sh.head_centre_z_m;
         ellipsoid({0, 0, hc}, a, c.skin);
         // Hair: a cap over the crown, sides and back, leaving the face and forehead bare.
-        const Vector3d hair_semi(1.06 * a.x(), 1.1 * a.y(), 0.8 * a.z());
-        ellipsoid({-0.16 * a.x(), 0, hc + 1.04 * a.z() - hair_semi.z()}, hair_semi, c.hair);
+        const Vector3d hair_semi(1.08 * a.x(), 1.1 * a.y(), 0.82 * a.z());
+        ellipsoid({-0.12 * a.x(), 0, hc + 1.05 * a.z() - hair_semi.z()}, hair_semi, c.hair);
         capsule({0, 0, -0.3 * sh.neck_radius_m}, {0, 0, sh.neck_length_m + 0.2 * a.z()},
                 sh.neck_radius_m, c.skin);
         break;
       }
       case PersonPart::kUpperArmL:
       case PersonPart::kUpperArmR: {
-        // Short sleeve over the upper half, bare arm below.
-        const double l = sh.upper_arm_length_m;
-        capsule({0, 0, 0}, {0, 0, -0.5 * l}, 1.15 * sh.upper_arm_radius_m, c.shirt);
-        capsule({0, 0, -0.3 * l}, {0, 0, -l}, 0.85 * sh.upper_arm_radius_m, c.skin);
+        capsule({0, 0, 0}, {0, 0, -sh.upper_arm_length_m}, sh.upper_arm_radius_m, c.shirt);
         break;
       }
       case PersonPart::kLowerArmL:
       case PersonPart::kLowerArmR: {
-        capsule({0, 0, 0}, {0, 0, -sh.forearm_length_m}, sh.forearm_radius_m, c.skin);
+        // Long sleeve to the wrist, bare hand.
+        capsule({0, 0, 0}, {0, 0, -sh.forearm_length_m}, sh.forearm_radius_m, c.shirt);
         const double top = sh.forearm_length_m + 0.6 * sh.hand_radius_m;
         const double bottom = sh.forearm_length_m + sh.hand_length_m - sh.hand_radius_m;
         capsule({0, 0, -top}, {0, 0, -bottom}, sh.hand_radius_m, c.skin);
@@ -345,15 +333,20 @@ std::string personMjcf(const PersonConfig& config, const std::string& name_prefi
       case PersonPart::kThighL:
       case PersonPart::kThighR: {
         const double l = sh.thigh_length_m;
-        capsule({0, 0, 0}, {0, 0, -0.5 * l}, sh.thigh_radius_m, c.pants);
-        capsule({0, 0, -0.3 * l}, {0, 0, -l}, sh.knee_radius_m, c.pants);
+        // Three capsules taper the thigh from the hip to the knee.
+        const double mid = 0.5 * (sh.thigh_radius_m + sh.knee_radius_m);
+        capsule({0, 0, 0}, {0, 0, -0.35 * l}, sh.thigh_radius_m, c.pants);
+        capsule({0, 0, -0.2 * l}, {0, 0, -0.65 * l}, mid, c.pants);
+        capsule({0, 0, -0.5 * l}, {0, 0, -l}, sh.knee_radius_m, c.pants);
         break;
       }
       case PersonPart::kShinL:
       case PersonPart::kShinR: {
         const double l = sh.shin_length_m;
-        capsule({0, 0, 0}, {0, 0, -0.5 * l}, sh.calf_radius_m, c.pants);
-        capsule({0, 0, -0.3 * l}, {0, 0, -l + 0.6 * sh.ankle_radius_m}, sh.ankle_radius_m,
+        const double mid = 0.5 * (sh.calf_radius_m + sh.ankle_radius_m);
+        capsule({0, 0, 0}, {0, 0, -0.4 * l}, sh.calf_radius_m, c.pants);
+        capsule({0, 0, -0.3 * l}, {0, 0, -0.7 * l}, mid, c.pants);
+        capsule({0, 0, -0.6 * l}, {0, 0, -l + 0.6 * sh.ankle_radius_m}, sh.ankle_radius_m,
                 c.pants);
         break;
       }

@@ -1,0 +1,51 @@
+// Every scenario in the repository loads and passes its expect: block with the oracle tracker
+// (ground truth, not vision: this checks the scenes, the loop and the controller).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "scenarios/metrics.h"
+#include "scenarios/runner.h"
+#include "scenarios/spec.h"
+
+namespace followsim {
+namespace {
+
+std::vector<std::string> scenarioFiles() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(scenariosDir()))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class EveryScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScenario, PassesItsExpectationsWithTheOracle) {
+  const ScenarioSpec spec = loadScenario(GetParam());
+  RunOptions options;
+  options.tracker = "oracle";
+  Runner runner(spec, options);
+  const RunResult result = runner.run();
+  ASSERT_FALSE(result.ticks.empty());
+  const auto checks = evaluate(computeMetrics(result.ticks, result.spec), result.spec.expect);
+  EXPECT_FALSE(checks.empty()) << spec.name << " has no expect: block";
+  for (const auto& c : checks) EXPECT_TRUE(c.passed) << spec.name << ": " << describe(c);
+}
+
+TEST(Scenarios, RepositoryHasTheStartingSet) {
+  const auto files = scenarioFiles();
+  EXPECT_GE(files.size(), 3u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Repository, EveryScenario, ::testing::ValuesIn(scenarioFiles()),
+                         [](const auto& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace followsim

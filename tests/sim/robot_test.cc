@@ -1,0 +1,84 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/world.h"
+
+namespace followsim {
+namespace {
+
+SceneConfig emptyHall() {
+  SceneConfig c;
+  c.world = "hall";
+  return c;
+}
+
+double groundSpeed(const World& world) {
+  const double* v = world.data()->qvel;  // free joint: linear velocity first, world frame
+  return std::hypot(v[0], v[1]);
+}
+
+TEST(Robot, ReachesCommandedSpeedWithinFivePercent) {
+  for (double speed : {0.5, 1.0, 1.2}) {
+    World world(emptyHall());
+    world.setCommand(speed, 0);
+    world.advanceTo(3.0);
+    EXPECT_NEAR(groundSpeed(world), speed, 0.05 * speed) << "commanded " << speed << " m/s";
+    EXPECT_NEAR(world.odometry().v_mps, speed, 0.05 * speed);
+  }
+}
+
+TEST(Robot, DrivesStraightAndOdometryAgreesWithGroundTruth) {
+  SceneConfig c = emptyHall();
+  c.robot.start = {1.0, -2.0, 0.5};
+  World world(c);
+  world.setCommand(0.8, 0);
+  world.advanceTo(5.0);
+  const Pose2 p = world.robotPose();
+  const Odometry& o = world.odometry();
+  // Straight along the start heading.
+  EXPECT_NEAR(p.yaw_rad, 0.5, 0.02);
+  const double along = std::cos(0.5) * (p.x_m - 1.0) + std::sin(0.5) * (p.y_m + 2.0);
+  const double across = -std::sin(0.5) * (p.x_m - 1.0) + std::cos(0.5) * (p.y_m + 2.0);
+  EXPECT_GT(along, 3.5);
+  EXPECT_NEAR(across, 0, 0.03);
+  // Odometry is relative to the start pose.
+  EXPECT_NEAR(o.x_m, along, 0.03 * along);
+  EXPECT_NEAR(o.y_m, across, 0.05);
+}
+
+TEST(Robot, TurnsInPlaceCounterClockwiseForPositiveYawRate) {
+  World world(emptyHall());
+  world.setCommand(0, 1.0);
+  world.advanceTo(1.0);
+  EXPECT_GT(world.robotPose().yaw_rad, 0.5);
+  EXPECT_LT(std::hypot(world.robotPose().x_m, world.robotPose().y_m), 0.05);
+  EXPECT_NEAR(world.odometry().omega_radps, 1.0, 0.1);
+}
+
+TEST(World, MissingWorldFileIsNamedInTheError) {
+  SceneConfig c = emptyHall();
+  c.world = "no_such_world";
+  try {
+    World world(c);
+    FAIL() << "a missing world loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_world.xml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(World, PeopleTouchTheRobotAndContactsAreCounted) {
+  SceneConfig c = emptyHall();
+  PersonConfig p;
+  p.id = "walker";
+  p.start = {3.0, 0.0};
+  p.path.push_back(WalkTo{{-2.0, 0.0}, 1.0});  // straight through the robot
+  c.people.push_back(p);
+  World world(c);
+  int contacts = 0;
+  for (double t = 0.1; t <= 5.0; t += 0.1) contacts = std::max(contacts, world.advanceTo(t));
+  EXPECT_GT(contacts, 0);
+}
+
+}  // namespace
+}  // namespace followsim
