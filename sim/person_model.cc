@@ -127,10 +127,10 @@ PersonPose poseInPersonFrame(const PersonShape& sh, const PersonState& st) {
 
 // Numbers for MJCF: at most 4 decimals, no trailing zeros, no "-0".
 std::string num(double v) {
+  if (std::abs(v) < 0.00005) return fmt::format("{}", 0);
   std::string s = fmt::format("{:.4f}", v);
-  while (!s.empty() && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  if (s == "-0" || s.empty()) s = "0";
+  s.erase(s.find_last_not_of('0') + 1);
+  if (s.back() == '.') s.pop_back();
   return s;
 }
 

@@ -54,6 +54,7 @@ PersonScript::PersonScript(const PersonConfig& config) {
   }
   double t = 0;
   double phase = 0;
+  bool moving = false;  // the previous segment ended at walking speed
 
   const auto stand = [&](double duration_s) {
     Segment s;
@@ -91,12 +92,27 @@ PersonScript::PersonScript(const PersonConfig& config) {
             const Eigen::Vector2d d = step.to - p;
             const double length = d.norm();
             if (length < 1e-9) return;
-            const double target_heading = std::atan2(d.y(), d.x());
-            double dh = wrapAngle(target_heading - heading);
-            if (std::abs(dh) > kTurnWhileWalkingMaxRad) {
+            double dh = wrapAngle(std::atan2(d.y(), d.x()) - heading);
+            if (std::abs(dh) > kTurnInPlaceAboveRad) {
               turn(dh, kTurnInPlaceRateRadps);
               dh = 0;
+              moving = false;
             }
+            // Walk on through the waypoint, without stopping, when the next step is a walk that
+            // turns no more than kTurnInPlaceAboveRad and both segments are long enough to ramp.
+            const bool long_enough = length >= step.speed_mps * kSpeedRampS;
+            bool carry_on = false;
+            if (i + 1 < config.path.size()) {
+              if (const auto* next = std::get_if<WalkTo>(&config.path[i + 1])) {
+                const Eigen::Vector2d dn = next->to - step.to;
+                const double turn_next =
+                    wrapAngle(std::atan2(dn.y(), dn.x()) - std::atan2(d.y(), d.x()));
+                carry_on = long_enough && next->speed_mps > 0 &&
+                           dn.norm() >= next->speed_mps * kSpeedRampS &&
+                           std::abs(turn_next) <= kTurnInPlaceAboveRad;
+              }
+            }
+            if (!long_enough) moving = false;
             // Trapezoidal speed profile; a triangle when the segment is too short to reach speed.
             const double accel = step.speed_mps / kSpeedRampS;
             Segment s;
@@ -107,25 +123,25 @@ PersonScript::PersonScript(const PersonConfig& config) {
             s.heading1_rad = heading + dh;
             s.phase0 = phase;
             s.length_m = length;
-            s.blend_s = kHeadingBlendS;
             s.stride_m = strideLength(config.height_m, step.speed_mps);
-            double duration;
-            if (length >= step.speed_mps * kSpeedRampS) {
+            if (long_enough) {
               s.peak_speed_mps = step.speed_mps;
-              s.ramp_s = kSpeedRampS;
-              duration = length / step.speed_mps + kSpeedRampS;
+              s.ramp_in_s = moving ? 0 : kSpeedRampS;
+              s.ramp_out_s = carry_on ? 0 : kSpeedRampS;
             } else {
               s.peak_speed_mps = std::sqrt(length * accel);
-              s.ramp_s = s.peak_speed_mps / accel;
-              duration = 2 * s.ramp_s;
+              s.ramp_in_s = s.ramp_out_s = s.peak_speed_mps / accel;
             }
+            const double cruise_m =
+                length - 0.5 * s.peak_speed_mps * (s.ramp_in_s + s.ramp_out_s);
             s.t0_s = t;
-            s.t1_s = t + duration;
+            s.t1_s = t + s.ramp_in_s + s.ramp_out_s + cruise_m / s.peak_speed_mps;
             segments_.push_back(s);
             t = s.t1_s;
             p = step.to;
             heading = wrapAngle(s.heading1_rad);
             phase += length / s.stride_m;
+            moving = carry_on;
           } else if constexpr (std::is_same_v<T, Wait>) {
             if (!(step.duration_s >= 0) || !std::isfinite(step.duration_s))
               fail(i, "wait duration must be non-negative");
@@ -181,25 +197,25 @@ PersonState PersonScript::at(double t_s) const {
       out.heading_rad = s.heading0_rad + (s.heading1_rad - s.heading0_rad) * (tau / duration);
       break;
     case Segment::Kind::kWalk: {
-      const double accel = s.peak_speed_mps / s.ramp_s;
+      const double v = s.peak_speed_mps;
       double dist, speed;
-      if (tau < s.ramp_s) {
-        dist = 0.5 * accel * tau * tau;
-        speed = accel * tau;
-      } else if (tau < duration - s.ramp_s) {
-        dist = 0.5 * s.peak_speed_mps * s.ramp_s + s.peak_speed_mps * (tau - s.ramp_s);
-        speed = s.peak_speed_mps;
+      if (tau < s.ramp_in_s) {
+        speed = v * tau / s.ramp_in_s;
+        dist = 0.5 * speed * tau;
+      } else if (tau < duration - s.ramp_out_s) {
+        speed = v;
+        dist = 0.5 * v * s.ramp_in_s + v * (tau - s.ramp_in_s);
       } else {
         const double left = std::max(0.0, duration - tau);
-        dist = s.length_m - 0.5 * accel * left * left;
-        speed = accel * left;
+        speed = v * left / s.ramp_out_s;
+        dist = s.length_m - 0.5 * speed * left;
       }
       dist = std::clamp(dist, 0.0, s.length_m);
       out.position = s.p0 + (s.p1 - s.p0) * (dist / s.length_m);
       out.speed_mps = speed;
       out.gait_phase = s.phase0 + dist / s.stride_m;
-      out.heading_rad =
-          s.heading0_rad + (s.heading1_rad - s.heading0_rad) * smoothstep(tau / s.blend_s);
+      out.heading_rad = s.heading0_rad +
+                        (s.heading1_rad - s.heading0_rad) * smoothstep(tau / kHeadingBlendS);
       break;
     }
   }

@@ -29,13 +29,15 @@ struct PersonState {
 double strideLength(double height_m, double speed_mps);
 
 // Executes a PersonConfig's path. Segments are precomputed at construction, so at() is cheap and
-// depends on t_s only. WalkTo turns in place first (kTurnInPlaceRateRadps) when the heading change
-// exceeds kTurnWhileWalkingMaxRad, else turns while walking; speed ramps up and down over
-// kSpeedRampS. After the path the person stands still.
+// depends on t_s only. WalkTo turns in place first (at kTurnInPlaceRateRadps) when the heading
+// change exceeds kTurnInPlaceAboveRad, else turns while walking (heading blended over
+// kHeadingBlendS). The position runs along the straight segment; speed ramps linearly from and to
+// rest over kSpeedRampS, and a person walks through a waypoint without stopping when the next step
+// is a walk turning by no more than kTurnInPlaceAboveRad. After the path the person stands still.
 class PersonScript {
  public:
   static constexpr double kTurnInPlaceRateRadps = 3.0;
-  static constexpr double kTurnWhileWalkingMaxRad = 0.5236;  // 30 degrees
+  static constexpr double kTurnInPlaceAboveRad = 0.5236;  // 30 degrees
   static constexpr double kHeadingBlendS = 0.3;  // heading blend at the start of a walk
   static constexpr double kSpeedRampS = 0.3;     // accelerating from and decelerating to rest
 
@@ -55,8 +57,8 @@ class PersonScript {
     Eigen::Vector2d p0{0, 0}, p1{0, 0};
     double heading0_rad = 0, heading1_rad = 0;
     double phase0 = 0;
-    double length_m = 0, peak_speed_mps = 0, ramp_s = 0, stride_m = 1;
-    double blend_s = 0;
+    double length_m = 0, peak_speed_mps = 0, stride_m = 1;
+    double ramp_in_s = 0, ramp_out_s = 0;  // 0 where the walk carries on at speed
   };
 
   std::vector<Segment> segments_;
