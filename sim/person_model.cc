@@ -96,7 +96,7 @@ PersonPose poseInPersonFrame(const PersonShape& sh, const PersonState& st) {
     foot.quat = rotZ(pelvis_yaw + sign * (5 + 8 * squat) * kDeg) * rotY(-foot_pitch);
 
     // The arm swings with the opposite leg: forward when that leg is forward.
-    const double arm_swing = -sign * 20 * w * cycle;
+    const double arm_swing = -sign * 25 * w * cycle;
     const double shoulder_flex = (arm_swing + 55 * squat) * kDeg;
     const double elbow_flex = (12 + w * (8 + 0.5 * std::max(arm_swing, 0.0)) + 25 * squat) * kDeg;
     upper_arm.pos = torso.pos + torso.quat * Vector3d(0, sign * sh.shoulder_half_width_m,

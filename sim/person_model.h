@@ -100,7 +100,7 @@ struct PartPose {
 using PersonPose = std::array<PartPose, kPartCount>;
 
 // Forward kinematics in the world frame, indexed by PersonPart. The gait (hip, knee and foot
-// angles from normal-gait curves, opposite arm swing of +-20 deg, pelvis yaw) scales with the
+// angles from normal-gait curves, opposite arm swing of +-25 deg, pelvis yaw) scales with the
 // stride at state.speed_mps and fades to nothing below about 0.4 m/s, so a standing person
 // stands straight. The pelvis height is chosen so the lowest point of the soles touches z = 0.
 // A squat flexes hips about 100 deg and knees 130 deg with flat feet, leans the torso forward and

@@ -2,6 +2,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/mujoco_util.h"
@@ -65,6 +66,18 @@ void StereoRenderer::draw(int camera_id, bool segmentation) {
   scene_.flags[mjRND_IDCOLOR] = segmentation;
   mjv_updateScene(world_.model(), const_cast<mjData*>(world_.data()), &option_, nullptr, &camera_,
                   mjCAT_ALL, &scene_);
+  if (segmentation) {
+    // Floor and ceiling can hide no one but fill most pixels: leave them out of the mask pass.
+    int kept = 0;
+    for (int g = 0; g < scene_.ngeom; ++g) {
+      const mjvGeom& geom = scene_.geoms[g];
+      const bool skip = geom.objtype == mjOBJ_GEOM &&
+                        (world_.ownerOfGeom(geom.objid) == GeomOwner::kFloor ||
+                         world_.ownerOfGeom(geom.objid) == GeomOwner::kCeiling);
+      if (!skip) scene_.geoms[kept++] = geom;
+    }
+    scene_.ngeom = kept;
+  }
   const mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
 }
@@ -107,10 +120,12 @@ void StereoRenderer::renderInstances(cv::Mat& mask_left, cv::Mat* mask_right) {
     draw(world_.cameraId(c), true);
     mjr_readPixels(rgb_.data(), nullptr, viewport, &context_);
     // The colour of a pixel is its scene geom's segid + 1; map that to a person.
-    segment_to_mask_.assign(scene_.ngeom + 2, kBackgroundId);
+    int max_segid = 0;
+    for (int g = 0; g < scene_.ngeom; ++g) max_segid = std::max(max_segid, scene_.geoms[g].segid);
+    segment_to_mask_.assign(max_segid + 2, kBackgroundId);
     for (int g = 0; g < scene_.ngeom; ++g) {
       const mjvGeom& geom = scene_.geoms[g];
-      if (geom.objtype != mjOBJ_GEOM || geom.segid < 0 || geom.segid + 1 >= scene_.ngeom + 2) continue;
+      if (geom.objtype != mjOBJ_GEOM || geom.segid < 0) continue;
       const int person = world_.personOfGeom(geom.objid);
       if (person >= 0) segment_to_mask_[geom.segid + 1] = static_cast<unsigned short>(person + 1);
     }

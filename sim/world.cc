@@ -121,7 +121,10 @@ World::World(const SceneConfig& config) : config_(config) {
     if (m->body_rootid[body] == robot_root) {
       geom_owner_[g] = GeomOwner::kRobot;
     } else if (body == 0) {
-      geom_owner_[g] = (name && std::string(name) == "floor") ? GeomOwner::kFloor : GeomOwner::kObstacle;
+      const std::string n = name ? name : "";
+      geom_owner_[g] = n == "floor"     ? GeomOwner::kFloor
+                       : n == "ceiling" ? GeomOwner::kCeiling
+                                        : GeomOwner::kObstacle;
     } else if (const char* bname = mj_id2name(m, mjOBJ_BODY, body);
                bname && std::string(bname).rfind("person", 0) == 0) {
       geom_person_[g] = std::atoi(bname + 6);

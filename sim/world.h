@@ -31,7 +31,7 @@ struct Pose2 {
 };
 
 // Which kind of thing a geom belongs to, for contacts and labels.
-enum class GeomOwner : unsigned char { kOther, kFloor, kRobot, kPerson, kObstacle };
+enum class GeomOwner : unsigned char { kOther, kFloor, kCeiling, kRobot, kPerson, kObstacle };
 
 class World {
  public:

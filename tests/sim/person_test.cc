@@ -327,7 +327,7 @@ TEST(PersonModel, LegsAlternateAndArmsSwingOppositeToLegs) {
     EXPECT_GT(std::abs(left_hip - right_hip), 25 * kPi / 180) << phase;
     EXPECT_LT(left_arm * left_hip, 0) << phase;
     EXPECT_LT(right_arm * right_hip, 0) << phase;
-    EXPECT_NEAR(std::abs(left_arm), 20 * kPi / 180, 5 * kPi / 180) << phase;
+    EXPECT_NEAR(std::abs(left_arm), 25 * kPi / 180, 5 * kPi / 180) << phase;
   }
 }
 
