@@ -4,6 +4,7 @@ add_library(followsim_tracking STATIC
   tracker.cc
   trackers.cc
   oracle_tracker.cc
+  stereo_range.cc
 )
 add_library(followsim::tracking ALIAS followsim_tracking)
 target_include_directories(followsim_tracking PUBLIC ${PROJECT_SOURCE_DIR})

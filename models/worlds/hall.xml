@@ -24,7 +24,7 @@
 -->
 <mujoco model="hall">
   <compiler angle="degree"/>
-  <option timestep="0.002" integrator="implicit"/>
+  <option timestep="0.002" integrator="Euler"/>
   <include file="../robot.xml"/>
 
   <visual>

@@ -46,7 +46,7 @@
 -->
 <mujoco model="hallway">
   <compiler angle="degree"/>
-  <option timestep="0.002" integrator="implicit"/>
+  <option timestep="0.002" integrator="Euler"/>
   <include file="../robot.xml"/>
 
   <visual>

@@ -21,7 +21,7 @@
 -->
 <mujoco model="room">
   <compiler angle="degree"/>
-  <option timestep="0.002" integrator="implicit"/>
+  <option timestep="0.002" integrator="Euler"/>
   <include file="../robot.xml"/>
 
   <visual>
