@@ -34,21 +34,23 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Stereo pairs per second rendering the scene as the scenario starts it, people walking.
+// Stereo pairs per second: both colour images of the scene as the scenario plays it (people
+// walking, robot standing). Only the render calls are timed, not the physics between them.
 double renderOnly(const ScenarioSpec& spec, int frames) {
   processEglContext();
   World world(spec.scene);
   StereoRenderer renderer(world, spec.scene.camera);
-  cv::Mat left, right, depth;
+  cv::Mat left, right;
   const double tick = 1.0 / spec.scene.camera.rate_hz;
-  renderer.renderColour(left, right, &depth);  // warm-up: first use compiles shaders and uploads textures
-  const auto t0 = Clock::now();
+  renderer.renderColour(left, right, nullptr);  // warm-up: first use compiles shaders, uploads textures
+  double render_s = 0;
   for (int k = 1; k <= frames; ++k) {
     world.advanceTo(k * tick);
+    const auto t0 = Clock::now();
     renderer.renderColour(left, right, nullptr);
+    render_s += std::chrono::duration<double>(Clock::now() - t0).count();
   }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  return frames / wall;
+  return frames / render_s;
 }
 
 double closedLoop(const ScenarioSpec& spec, int frames, const std::string& tracker, RunCost* cost) {
