@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   followsim::tools::registerRun(app);
   followsim::tools::registerSnapshot(app);
   followsim::tools::registerBench(app);
+  followsim::tools::registerTrack(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,258 @@
+// `followsim track` on a recorded stereo sequence written to disk: outputs, layouts and errors.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tracking/camera_model.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result runFollowsim(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("followsim_track_test_" + std::to_string(::getpid()) + ".log");
+  const std::string cmd = std::string(FOLLOWSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1 < /dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.output = ss.str();
+  fs::remove(log);
+  return r;
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+constexpr int kTargetDisp = 16;  // px
+constexpr int kWallDisp = 4;     // px
+
+// A textured rectangle moving 2 px per frame to the right over a textured wall; the right image
+// is the left one shifted by each surface's disparity.
+class TrackCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("followsim_track_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    cv::RNG rng(11);
+    cv::Mat noise(kHeight, kWidth + 64, CV_8UC3);
+    rng.fill(noise, cv::RNG::UNIFORM, cv::Scalar(60, 60, 60), cv::Scalar(160, 160, 160));
+    cv::GaussianBlur(noise, wall_, cv::Size(0, 0), 2.0);
+    cv::Mat blocks(12, 5, CV_8UC3);
+    rng.fill(blocks, cv::RNG::UNIFORM, cv::Scalar(0, 0, 0), cv::Scalar(255, 255, 255));
+    cv::resize(blocks, target_, cv::Size(40, 96), 0, 0, cv::INTER_NEAREST);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static cv::Rect box(int i) { return {60 + 2 * i, 70, 40, 96}; }
+
+  void pair(int i, cv::Mat& left, cv::Mat& right) const {
+    left = wall_(cv::Rect(32, 0, kWidth, kHeight)).clone();
+    right = wall_(cv::Rect(32 + kWallDisp, 0, kWidth, kHeight)).clone();
+    target_.copyTo(left(box(i)));
+    target_.copyTo(right(box(i) - cv::Point(kTargetDisp, 0)));
+  }
+
+  // n frames as DIR/left/NNNNNN.png and DIR/right/NNNNNN.png, plus DIR/calibration.yaml.
+  void writeSequence(int n) {
+    fs::create_directories(dir_ / "left");
+    fs::create_directories(dir_ / "right");
+    for (int i = 0; i < n; ++i) {
+      cv::Mat l, r;
+      pair(i, l, r);
+      // Numbers that sort differently as text and as numbers: 8, 9, 10, 11 ...
+      const std::string name = fmt::format("frame_{}.png", i + 8);
+      ASSERT_TRUE(cv::imwrite((dir_ / "left" / name).string(), l));
+      ASSERT_TRUE(cv::imwrite((dir_ / "right" / name).string(), r));
+    }
+    writeCalibration(dir_ / "calibration.yaml");
+  }
+
+  static void writeCalibration(const fs::path& file, int width = kWidth) {
+    followsim::StereoCalibration c;
+    c.intrinsics = followsim::CameraIntrinsics::fromFovy(width, kHeight, 60.0);
+    c.baseline_m = 0.12;
+    c.save(file);
+  }
+
+  std::string sequenceArgs() const {
+    return "--left " + (dir_ / "left").string() + " --right " + (dir_ / "right").string() + " --calib " +
+           (dir_ / "calibration.yaml").string();
+  }
+  static std::string initArg(int i = 0) {
+    const cv::Rect b = box(i);
+    return fmt::format(" --init {},{},{},{}", b.x, b.y, b.width, b.height);
+  }
+
+  fs::path dir_;
+  cv::Mat wall_, target_;
+};
+
+TEST_F(TrackCommand, KcfFollowsTheRectangleOneRowPerFrame) {
+  writeSequence(12);
+  const fs::path out = dir_ / "track.csv";
+  const Result r = runFollowsim("track " + sequenceArgs() + initArg() + " --tracker kcf --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = readCsv(out);
+  ASSERT_EQ(rows.size(), 13u) << "a header and one row per frame";
+  const std::vector<std::string> header = {"frame", "file", "seen", "state", "confidence", "x", "y",
+                                           "w",     "h",    "range_m", "px", "py", "pz"};
+  EXPECT_EQ(rows[0], header);
+  for (int i = 0; i < 12; ++i) {
+    const auto& row = rows[i + 1];
+    ASSERT_EQ(row.size(), header.size()) << i;
+    EXPECT_EQ(row[0], std::to_string(i));
+    EXPECT_EQ(row[1], fmt::format("frame_{}.png", i + 8)) << "frames are taken in numeric order";
+    EXPECT_EQ(row[2], "1") << i;
+    EXPECT_EQ(row[3], "tracking") << i;
+    const double cx = std::stod(row[5]) + std::stod(row[7]) / 2, cy = std::stod(row[6]) + std::stod(row[8]) / 2;
+    const cv::Rect t = box(i);
+    EXPECT_LT(std::hypot(cx - (t.x + t.width / 2.0), cy - (t.y + t.height / 2.0)), 10.0) << "frame " << i;
+    // Range columns are either all empty (no valid stereo range) or all filled.
+    EXPECT_EQ(row[9].empty(), row[12].empty());
+  }
+}
+
+TEST_F(TrackCommand, SnapshotFolderIsAOneFrameSequence) {
+  cv::Mat l, r;
+  pair(0, l, r);
+  ASSERT_TRUE(cv::imwrite((dir_ / "left.png").string(), l));
+  ASSERT_TRUE(cv::imwrite((dir_ / "right.png").string(), r));
+  ASSERT_TRUE(cv::imwrite((dir_ / "mask.png").string(), cv::Mat::zeros(kHeight, kWidth, CV_8UC1)));
+  writeCalibration(dir_ / "calibration.yaml");
+  const fs::path out = dir_ / "a.csv";
+  Result res = runFollowsim("track --sequence " + dir_.string() + initArg() + " --tracker csrt --out " + out.string());
+  ASSERT_EQ(res.exit_code, 0) << res.output;
+  EXPECT_EQ(readCsv(out).size(), 2u);
+  const fs::path out2 = dir_ / "b.csv";
+  res = runFollowsim("track --left " + dir_.string() + " --right " + dir_.string() + " --calib " +
+                     (dir_ / "calibration.yaml").string() + initArg() + " --tracker mil --out " + out2.string());
+  ASSERT_EQ(res.exit_code, 0) << res.output;
+  const auto rows = readCsv(out2);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][1], "left.png");
+}
+
+TEST_F(TrackCommand, MissingFolderIsNamed) {
+  writeSequence(2);
+  const fs::path missing = dir_ / "no_such_left";
+  const Result r = runFollowsim("track --left " + missing.string() + " --right " + (dir_ / "right").string() +
+                                " --calib " + (dir_ / "calibration.yaml").string() + initArg() + " --out " +
+                                (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(missing.string()), std::string::npos) << r.output;
+}
+
+TEST_F(TrackCommand, FrameCountMismatchNamesTheFolders) {
+  writeSequence(4);
+  fs::remove(dir_ / "right" / "frame_10.png");
+  const Result r = runFollowsim("track " + sequenceArgs() + initArg() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "right").string()), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
+}
+
+TEST_F(TrackCommand, UnpairedFrameNumberNamesTheFolderThatLacksIt) {
+  writeSequence(3);
+  fs::rename(dir_ / "right" / "frame_9.png", dir_ / "right" / "frame_99.png");
+  const Result r = runFollowsim("track " + sequenceArgs() + initArg() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no frame 9"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "right").string()), std::string::npos) << r.output;
+}
+
+TEST_F(TrackCommand, MalformedInitIsRejected) {
+  writeSequence(2);
+  for (const char* init : {"1,2,3", "a,b,c,d", "10,10,0,20", "10,10,20,20,5"}) {
+    const Result r = runFollowsim("track " + sequenceArgs() + " --init " + init + " --out " + (dir_ / "o.csv").string());
+    EXPECT_EQ(r.exit_code, 2) << init << ": " << r.output;
+    EXPECT_NE(r.output.find("--init"), std::string::npos) << init << ": " << r.output;
+  }
+}
+
+TEST_F(TrackCommand, InitBoxOutsideTheImageIsRejected) {
+  writeSequence(2);
+  const Result r = runFollowsim("track " + sequenceArgs() + " --init 300,200,40,96 --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("320x240"), std::string::npos) << r.output;
+}
+
+TEST_F(TrackCommand, ImageSizeNotMatchingTheCalibrationIsNamed) {
+  writeSequence(2);
+  writeCalibration(dir_ / "calibration.yaml", 640);
+  const Result r = runFollowsim("track " + sequenceArgs() + initArg() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("frame_8.png"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("calibration.yaml"), std::string::npos) << r.output;
+}
+
+TEST_F(TrackCommand, UnreadableImageIsNamedAndLeavesNoOutput) {
+  writeSequence(3);
+  std::ofstream(dir_ / "left" / "frame_9.png") << "not a png";
+  const Result r = runFollowsim("track " + sequenceArgs() + initArg() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "left" / "frame_9.png").string()), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o.csv")) << "no half-written CSV";
+}
+
+TEST_F(TrackCommand, OracleIsRefusedBecauseThereIsNoGroundTruth) {
+  writeSequence(2);
+  const Result r =
+      runFollowsim("track " + sequenceArgs() + initArg() + " --tracker oracle --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("ground truth"), std::string::npos) << r.output;
+}
+
+TEST_F(TrackCommand, UnknownTrackerListsTheKnownOnes) {
+  writeSequence(2);
+  const Result r =
+      runFollowsim("track " + sequenceArgs() + initArg() + " --tracker nonesuch --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("kcf"), std::string::npos) << r.output;
+}
+
+TEST_F(TrackCommand, MissingCalibrationIsNamed) {
+  writeSequence(2);
+  const fs::path calib = dir_ / "nope.yaml";
+  const Result r = runFollowsim("track --left " + (dir_ / "left").string() + " --right " + (dir_ / "right").string() +
+                                " --calib " + calib.string() + initArg() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(calib.string()), std::string::npos) << r.output;
+}
+
+}  // namespace
