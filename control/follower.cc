@@ -15,7 +15,8 @@ constexpr double kVelocityWindow_s = 1.0;    // target velocity: line fit over t
 constexpr double kMinVelocitySpan_s = 0.3;   // shorter history gives no velocity estimate
 constexpr std::size_t kMaxSamples = 64;      // bounds the window at high control rates
 constexpr double kStandingSpeed_mps = 0.2;   // slower targets count as standing still
-constexpr double kArriveTolerance_m = 0.05;  // last-seen point reached within this
+constexpr double kArriveTolerance_m = 0.05;
+constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for along its path this long  // last-seen point reached within this
 constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
 constexpr double kHeadingTolerance_rad = 0.1;
 
@@ -53,6 +54,9 @@ std::vector<std::string> FollowerParams::validate() const {
   positive(heading_gain, "heading_gain");
   nonNegative(lost_timeout_s, "lost_timeout_s");
   nonNegative(search_turn_rate_radps, "search_turn_rate_radps");
+  if (last_seen_stop_m < safety_distance_m)
+    problems.push_back("last_seen_stop_m (" + num(last_seen_stop_m) +
+                       ") must be at least safety_distance_m (" + num(safety_distance_m) + ")");
   if (safety_distance_m >= follow_distance_m)
     problems.push_back("safety_distance_m (" + num(safety_distance_m) +
                        ") must be less than follow_distance_m (" + num(follow_distance_m) + ")");
@@ -111,7 +115,7 @@ VelocityCommand Follower::step(const TargetInRobot& target, const Odometry& odom
     if (mode_ != FollowerMode::kStopped && t_s_ - lost_at_s_ >= params_.lost_timeout_s - 1e-9)
       mode_ = FollowerMode::kStopped;
     if (mode_ == FollowerMode::kGoingToLastSeen) wanted = goToLastSeen(p_OR, yaw);
-    if (mode_ == FollowerMode::kTurningToHeading) wanted = turnToHeading(yaw);
+    if (mode_ == FollowerMode::kTurningToHeading) wanted = turnToHeading(p_OR, yaw);
   }
 
   VelocityCommand cmd = limit(wanted, dt_s);
@@ -201,8 +205,7 @@ void Follower::startSearch() {
 }
 
 VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
-  // Stop short of the point: the target may be standing just behind whatever hid it.
-  const double stop = std::max(0.5 * params_.follow_distance_m, params_.safety_distance_m);
+  const double stop = params_.last_seen_stop_m;
   const Eigen::Vector2d r_R = rotation(-yaw_rad) * (last_seen_p_OT_ - p_OR);
   const double dist = r_R.norm();
   if (dist <= stop + kArriveTolerance_m) {
@@ -220,10 +223,17 @@ VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_r
   return c;
 }
 
-VelocityCommand Follower::turnToHeading(double yaw_rad) {
+VelocityCommand Follower::turnToHeading(const Eigen::Vector2d& p_OR, double yaw_rad) {
   if (!searching_) {
+    // Look where the target would be now, had it walked on as it was walking: a person hidden
+    // while crossing the view comes out ahead of where it went in.
+    const double lost_for_s = std::min(t_s_ - lost_at_s_, kPredictHorizon_s);
+    if (has_v_OT_ && v_OT_.norm() >= kStandingSpeed_mps) {
+      const Eigen::Vector2d r = last_seen_p_OT_ + v_OT_ * lost_for_s - p_OR;
+      heading_goal_rad_ = r.norm() > 0.1 ? std::atan2(r.y(), r.x()) : std::atan2(v_OT_.y(), v_OT_.x());
+    }
     const double e = wrapAngle(heading_goal_rad_ - yaw_rad);
-    if (std::abs(e) > kHeadingTolerance_rad) {
+    if (std::abs(e) > kHeadingTolerance_rad || lost_for_s < kPredictHorizon_s) {
       search_sign_ = e > 0 ? 1 : -1;
       return {0, params_.heading_gain * e};
     }

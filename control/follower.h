@@ -9,9 +9,10 @@
 // omega = heading_gain * bearing + (target speed across the line of sight) / d. The target's
 // velocity is a line fit over the last 1 s of seen positions in the odometry frame.
 // Target not seen (or only predicted by the tracker): drive to the last-seen point, stopping
-// max(0.5 * follow_distance_m, safety_distance_m) short of it; turn in place to the target's
-// last heading (or, if it moved slower than 0.2 m/s, to its last bearing); then sweep the same
-// way at search_turn_rate_radps; stop lost_timeout_s after the loss. Never seen: stopped.
+// last_seen_stop_m short of it; turn in place towards where the target would be had it walked
+// on as it was walking (for up to 3 s after the loss; a target slower than 0.2 m/s is looked
+// for along its last bearing); then sweep the same way at search_turn_rate_radps; stop
+// lost_timeout_s after the loss. Never seen: stopped.
 // Every command is rate-limited against the previous one and clamped to the limits.
 
 #include <Eigen/Core>
@@ -38,6 +39,10 @@ struct FollowerParams {
   double heading_gain = 2.5;          // 1/s: yaw rate per radian of bearing error
   double lost_timeout_s = 8.0;        // how long to search for a lost target before stopping
   double search_turn_rate_radps = 0.6;
+  // How far short of the last-seen point the robot stops when the target is lost (the target
+  // may be standing just behind whatever hid it). At follow_distance_m or more the robot only
+  // turns towards where the target was heading.
+  double last_seen_stop_m = 0.75;
 
   // Every problem at once, one line each; empty when valid.
   std::vector<std::string> validate() const;
@@ -68,7 +73,7 @@ class Follower {
   VelocityCommand follow(const Eigen::Vector2d& p_RT, double yaw_rad) const;
   double forwardCap(double d_m) const;
   VelocityCommand goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad);
-  VelocityCommand turnToHeading(double yaw_rad);
+  VelocityCommand turnToHeading(const Eigen::Vector2d& p_OR, double yaw_rad);
   void remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR);
   void startSearch();
   VelocityCommand limit(const VelocityCommand& wanted, double dt_s) const;
@@ -84,7 +89,8 @@ class Follower {
   Eigen::Vector2d v_OT_{0, 0};          // target velocity estimate, odom frame, m/s
   bool has_v_OT_ = false;
   double lost_at_s_ = 0;                // follower time of the loss
-  double heading_goal_rad_ = 0;         // yaw to turn to after reaching the last-seen point
+  double heading_goal_rad_ = 0;         // yaw to turn to after reaching the last-seen point:
+                                        // towards the target's predicted position
   bool searching_ = false;              // heading reached: sweeping at search_turn_rate_radps
   double search_sign_ = 1;              // +1 sweeps left, -1 right
 };

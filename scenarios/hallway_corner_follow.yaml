@@ -53,6 +53,6 @@ people:
       - {to: [14.0, -1.6], speed: 1.0}
       - {to: [13.7, -4.0], speed: 1.0}
 expect:
-  following: {distance_rms_error_max: 0.4, min_distance_min: 0.8}
+  following: {distance_rms_error_max: 0.4, min_distance_min: 0.8, within_band_min: 0.9}
   tracking: {precision_50px_min: 0.95, id_switches_max: 0, longest_loss_max_s: 2.0}
-  safety: {collisions_max: 0}
+  safety: {collisions_max: 0, min_person_distance_min: 0.5}

@@ -366,10 +366,11 @@ void readController(Reader& r, const YAML::Node& n, const std::string& path, Fol
       {"heading_gain", &FollowerParams::heading_gain},
       {"lost_timeout", &FollowerParams::lost_timeout_s},
       {"search_turn_rate", &FollowerParams::search_turn_rate_radps},
+      {"last_seen_stop", &FollowerParams::last_seen_stop_m},
   };
   r.checkKeys(n, path, {"follow_distance", "max_speed", "max_reverse", "max_accel", "max_omega",
                         "max_alpha", "safety_distance", "slow_distance", "distance_gain",
-                        "heading_gain", "lost_timeout", "search_turn_rate"});
+                        "heading_gain", "lost_timeout", "search_turn_rate", "last_seen_stop"});
   for (const auto& [name, member] : fields) {
     optionalKey(n, name, path, [&](auto& v, auto k) {
       if (auto x = r.number(v, k)) {

@@ -16,7 +16,8 @@
 //                      dropout_frames, min_visible_fraction}}
 //   controller: {follow_distance, max_speed, max_reverse, max_accel, max_omega (rad/s),
 //                max_alpha (rad/s^2), safety_distance, slow_distance, distance_gain,
-//                heading_gain, lost_timeout, search_turn_rate (rad/s)}   -> FollowerParams
+//                heading_gain, lost_timeout, search_turn_rate (rad/s), last_seen_stop}
+//                -> FollowerParams
 //   people (required, non-empty, exactly one `target: true`):
 //     - {id: str (required, unique), target: bool, height: m in [0.5, 2.5],
 //        clothes: {shirt, pants, skin, hair, shoes: [r, g, b] in 0..1} | "same_as <id>",

@@ -4,7 +4,13 @@ add_library(followsim_tracking STATIC
   tracker.cc
   trackers.cc
   oracle_tracker.cc
+  opencv_trackers.cc
   stereo_range.cc
+  ground_kalman.cc
+  appearance_model.cc
+  patch_disparity.cc
+  hog_person_detector.cc
+  stereo_person_tracker.cc
 )
 add_library(followsim::tracking ALIAS followsim_tracking)
 target_include_directories(followsim_tracking PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,12 +1,19 @@
 // The registry of trackers: adding one is one file plus one line here.
 #include <stdexcept>
 
+#include "tracking/opencv_trackers.h"
 #include "tracking/oracle_tracker.h"
+#include "tracking/stereo_person_tracker.h"
 #include "tracking/tracker.h"
 
 namespace followsim {
 
 namespace {
+template <OpenCvTrackerKind kKind>
+std::unique_ptr<Tracker> makeOpenCv(const TrackerContext& c) {
+  return std::make_unique<OpenCvTracker>(kKind, c);
+}
+
 struct Entry {
   const char* name;
   std::unique_ptr<Tracker> (*make)(const TrackerContext&);
@@ -14,6 +21,13 @@ struct Entry {
 const Entry kTrackers[] = {
     {"oracle", [](const TrackerContext& c) -> std::unique_ptr<Tracker> {
        return std::make_unique<OracleTracker>(c);
+     }},
+    {"kcf", makeOpenCv<OpenCvTrackerKind::kKcf>},
+    {"csrt", makeOpenCv<OpenCvTrackerKind::kCsrt>},
+    {"mil", makeOpenCv<OpenCvTrackerKind::kMil>},
+    {"boosting", makeOpenCv<OpenCvTrackerKind::kBoosting>},
+    {"stereo", [](const TrackerContext& c) -> std::unique_ptr<Tracker> {
+       return std::make_unique<StereoPersonTracker>(c);
      }},
 };
 }  // namespace

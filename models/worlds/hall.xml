@@ -16,8 +16,9 @@
      wall_west (x = -5)                              wall_east (x = 25)
 
   Walkable interior: x in [-4.9, 24.9], y in [-9.9, 9.9] (wall inner faces); keep paths
-  0.5 m off walls. Pillars are round columns r = 0.3 m at the six points above; the strip
-  y in [-5.5, 5.5] is completely free: a straight 28 m walk along y = 0 from x = -3 to x = 24 is
+  0.5 m off walls. Pillars are round columns r = 0.3 m at the six points above, and
+  pillar_square, a 0.8 m x 0.8 m column centred at (2.2, 4.5) for occlusion scenarios. The strip
+  y in [-3.5, 3.5] is completely free: a straight 28 m walk along y = 0 from x = -3 to x = 24 is
   clear, and so are loops such as (2,0) -> (20,0) -> (20,3) -> (2,3).
   Robot: starts at the origin facing +x (any free point works; keep 0.4 m clear of obstacles).
   Static geoms: contype 1, conaffinity 1, group 0. ceiling: visual only (group 2, no contacts).
@@ -96,6 +97,10 @@
     <geom name="pillar_s" type="cylinder" pos="12 -6 2.5" size="0.3 2.5" material="hall_concrete"
           contype="1" conaffinity="1" group="0"/>
     <geom name="pillar_se" type="cylinder" pos="19 -6 2.5" size="0.3 2.5" material="hall_concrete"
+          contype="1" conaffinity="1" group="0"/>
+
+    <!-- a square column in the open floor, for occlusion scenarios -->
+    <geom name="pillar_square" type="box" pos="2.2 4.5 2.5" size="0.4 0.4 2.5" material="hall_concrete"
           contype="1" conaffinity="1" group="0"/>
 
   </worldbody>

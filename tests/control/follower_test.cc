@@ -211,7 +211,7 @@ TEST(Follower, LostTargetDrivesToLastSeenThenTurnsToItsHeadingThenStops) {
   // Seen from the robot the target was up and to the left, well short of straight left.
   ASSERT_LT(wrap(robot.yaw + bearingTo(last_seen, robot)), kPi / 2 - 0.4);
 
-  const double stop_radius = std::max(0.5 * p.follow_distance_m, p.safety_distance_m);
+  const double stop_radius = p.last_seen_stop_m;
   const int timeout_steps = static_cast<int>(std::ceil(p.lost_timeout_s / kDt - 1e-9));
   std::vector<FollowerMode> modes;
   double distance_when_turning = -1;
@@ -326,12 +326,13 @@ TEST(FollowerParams, ValidateReportsEveryProblemAtOnce) {
   p.max_alpha_radps2 = 0;
   p.safety_distance_m = 2.0;  // beyond follow_distance_m = 1.5
   p.slow_distance_m = 3.0;    // outside [safety, follow]
+  // last_seen_stop_m = 0.75 now lies inside the safety distance
   const auto problems = p.validate();
-  ASSERT_EQ(problems.size(), 4u);
+  ASSERT_EQ(problems.size(), 5u);
   std::string all;
   for (const auto& line : problems) all += line + "\n";
   for (const char* name : {"max_speed_mps", "max_alpha_radps2", "safety_distance_m",
-                           "slow_distance_m"})
+                           "slow_distance_m", "last_seen_stop_m"})
     EXPECT_NE(all.find(name), std::string::npos) << name << " not reported in:\n" << all;
 }
 

@@ -1,0 +1,89 @@
+#pragma once
+// The target's colour appearance: hue-saturation histograms of the upper (shirt) and lower
+// (pants) body kept apart, compared by normalized cross-correlation (the thesis's SiamMDH
+// model), updated with a learning rate only when the depth ratio R of the observation is at least
+// gamma (the thesis's SOAB rule: an occluder in front lowers R, and must not be learned).
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace followsim {
+
+struct AppearanceParams {
+  // Body parts as fractions of the person's box (rows from the top, central share of width).
+  double upper_top = 0.20, upper_bottom = 0.50;
+  double lower_top = 0.55, lower_bottom = 0.90;
+  double width_share = 0.60;
+  // Chromatic pixels (saturation >= min_saturation and value >= min_value) fall into
+  // hue_bins x saturation_bins; the others into grey_bins by value (dark to white).
+  int hue_bins = 16, saturation_bins = 4, grey_bins = 4;
+  int min_saturation = 50, min_value = 40;  // 0..255
+  double upper_weight = 0.5;   // similarity = w * NCC(upper) + (1 - w) * NCC(lower)
+  double learning_rate = 0.1;  // model <- (1 - rate) model + rate observation
+  double gamma = 0.6;          // SOAB: update only when the depth ratio R >= gamma
+};
+
+// Histograms of one person's box: 1 x bins, CV_32F, summing to 1 (valid when both parts had
+// pixels).
+struct PartHistograms {
+  cv::Mat upper, lower;
+  bool valid = false;
+};
+
+// A placement of the box found by local search, with the mean back-projected target likelihood
+// of its body parts (0..1).
+struct SearchHit {
+  cv::Rect2d box;
+  double score = 0;
+};
+
+class AppearanceModel {
+ public:
+  explicit AppearanceModel(const AppearanceParams& params = {});
+
+  // Prepares the frame: colour bins of the pixels inside roi (clipped to the image). describe()
+  // and search() only see this region. Reuses internal buffers.
+  void setFrame(const cv::Mat& bgr, const cv::Rect& roi);
+  // Histograms of the body parts of `box` (left image px; may extend past the image).
+  PartHistograms describe(const cv::Rect2d& box) const;
+
+  // Starts the model from one observation.
+  void init(const PartHistograms& observation);
+  bool initialized() const { return model_.valid; }
+  const PartHistograms& model() const { return model_; }
+  // Weighted NCC of the observation's parts with the model's, in [-1, 1]; -1 when invalid.
+  double similarity(const PartHistograms& observation) const;
+  // The SOAB rule: blends the observation into the model when depth_ratio >= gamma and the
+  // observation is valid. Returns whether the model changed.
+  bool update(const PartHistograms& observation, double depth_ratio);
+
+  // Slides `box` horizontally by up to max_shift_px and returns up to max_hits placements,
+  // best first, whose body parts look most like the model (back-projection of the model's
+  // histograms against the region's own colours). Needs init() and setFrame().
+  std::vector<SearchHit> search(const cv::Rect2d& box, int max_shift_px, int max_hits) const;
+
+  // Mean target likelihood (0..1) of the body parts of `box`, with the weights of the last
+  // search(); 0 before any search.
+  double likelihood(const cv::Rect2d& box) const;
+  // Top row of the shirt inside the columns of `box`, searched between rows from_px and to_px:
+  // the first row whose upper-body likelihood reaches half the densest row's. -1 when none.
+  double shirtTop(const cv::Rect2d& box, double from_px, double to_px) const;
+
+  // NCC of two histograms (cv::compareHist HISTCMP_CORREL).
+  static double ncc(const cv::Mat& a, const cv::Mat& b);
+
+ private:
+  int bins() const;
+  cv::Rect partRect(const cv::Rect2d& box, double top, double bottom) const;
+  cv::Mat histogram(const cv::Rect& part) const;
+
+  AppearanceParams params_;
+  PartHistograms model_;
+  cv::Mat bin_image_;  // CV_8U colour bin per pixel of roi_
+  cv::Rect roi_;
+  cv::Mat hsv_;
+  mutable std::vector<float> column_, window_, w_up_, w_lo_, rows_;
+};
+
+}  // namespace followsim

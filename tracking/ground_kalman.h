@@ -1,0 +1,69 @@
+#pragma once
+// Constant-velocity Kalman filter on the target's ground-plane position and velocity in the
+// robot's odometry frame O (x forward at start, y left, metres), so that the robot's own motion
+// does not look like target motion. Measurements come from the left camera frame C (OpenCV axes)
+// and are moved camera -> robot -> odometry with the odometry pose of the frame.
+
+#include <Eigen/Core>
+
+#include "tracking/types.h"
+
+namespace followsim {
+
+// Where the left camera sits on the robot, projected on the ground plane (robot x = camera z,
+// robot y = -camera x, plus this offset).
+struct CameraMount {
+  double forward_m = 0.11;  // camera origin ahead of the robot base
+  double left_m = 0.06;     // camera origin left of the robot base
+};
+
+// Ground-plane point of p_C (camera frame) in the odometry frame.
+Eigen::Vector2d cameraToOdom(const Eigen::Vector3d& p_C, const Odometry& odom,
+                             const CameraMount& mount = {});
+// Camera-frame point of a ground-plane point p_O of the odometry frame; y_C (height below the
+// camera, metres, y down) is copied through.
+Eigen::Vector3d odomToCamera(const Eigen::Vector2d& p_O, double y_C, const Odometry& odom,
+                             const CameraMount& mount = {});
+// Covariance in the odometry frame of a stereo measurement at p_C with lateral standard deviation
+// sigma_x_m (along camera x) and range standard deviation sigma_z_m (along camera z).
+Eigen::Matrix2d cameraCovarianceToOdom(double sigma_x_m, double sigma_z_m, const Odometry& odom);
+
+struct GroundKalmanParams {
+  double accel_sigma_mps2 = 1.0;     // white-noise acceleration driving the velocity
+  double initial_pos_sigma_m = 0.3;  // position uncertainty at init
+  double initial_vel_sigma_mps = 1.0;
+  double max_speed_mps = 3.0;        // velocity estimates are clamped to this
+};
+
+class GroundKalman {
+ public:
+  using State = Eigen::Matrix<double, 4, 1>;  // x, y, vx, vy in O
+  using Cov = Eigen::Matrix<double, 4, 4>;
+
+  explicit GroundKalman(const GroundKalmanParams& params = {}) : params_(params) {}
+
+  // Starts at p_O (velocity zero) with measurement covariance R_O folded into the prior.
+  void init(const Eigen::Vector2d& p_O, const Eigen::Matrix2d& R_O);
+  bool initialized() const { return initialized_; }
+  // Advances the state by dt_s >= 0 seconds (negative dt is treated as zero).
+  void predict(double dt_s);
+  // Fuses a position measurement z_O with covariance R_O.
+  void update(const Eigen::Vector2d& z_O, const Eigen::Matrix2d& R_O);
+  // Squared Mahalanobis distance of z_O from the predicted position (innovation covariance
+  // P_pos + R_O); compare with a chi-square quantile with 2 degrees of freedom.
+  double mahalanobis2(const Eigen::Vector2d& z_O, const Eigen::Matrix2d& R_O) const;
+
+  Eigen::Vector2d position() const { return x_.head<2>(); }
+  Eigen::Vector2d velocity() const { return x_.tail<2>(); }
+  Eigen::Matrix2d positionCovariance() const { return P_.topLeftCorner<2, 2>(); }
+  const State& state() const { return x_; }
+  const Cov& covariance() const { return P_; }
+
+ private:
+  GroundKalmanParams params_;
+  State x_ = State::Zero();
+  Cov P_ = Cov::Identity();
+  bool initialized_ = false;
+};
+
+}  // namespace followsim

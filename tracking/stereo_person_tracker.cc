@@ -1,0 +1,318 @@
+#include "tracking/stereo_person_tracker.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "tracking/stereo_range.h"
+
+namespace followsim {
+
+namespace {
+cv::Rect2d clipped(const cv::Rect2d& r, const cv::Mat& image) {
+  return r & cv::Rect2d(0, 0, image.cols, image.rows);
+}
+}  // namespace
+
+struct StereoPersonTracker::Impl {
+  StereoPersonTrackerParams p;
+  StereoCalibration calib;
+  StereoRange range;
+  GroundKalman kalman;
+  AppearanceModel appearance;
+  PatchDisparity patches;
+  HogPersonDetector hog;
+
+  double person_height_m = 1.75;
+  double person_width_m = 0.5;
+  double apparent_height_m = 1.75;  // the standing height, or less while squatting
+  double head_above_shirt_m = 0.3;  // top of the head above the top of the shirt
+  double last_stamp_s = 0;
+  double last_seen_s = 0;
+  Eigen::Vector2d last_seen_O{0, 0};
+  std::int64_t frames = 0;
+  TrackState state = TrackState::kTracking;
+  double last_confidence = 1;
+
+  struct Candidate {
+    cv::Rect2d box;     // full (unclipped) person box at the measured range
+    double u_px = 0;    // centre column
+    double z_m = 0;     // range of the person's centre
+    double ratio = 0;   // depth ratio R
+    double similarity = -1;
+    double likelihood = 0;
+    double height_m = 0;  // apparent height
+    double d2 = 0;      // Mahalanobis distance squared
+    Eigen::Vector2d p_O{0, 0};
+    Eigen::Matrix2d R_O = Eigen::Matrix2d::Identity();
+    PartHistograms parts;
+    double score = -std::numeric_limits<double>::infinity();
+  };
+
+  Impl(const TrackerContext& c, const StereoPersonTrackerParams& params)
+      : p(params),
+        calib(c.calibration),
+        range(c.calibration),
+        kalman(params.kalman),
+        appearance(params.appearance),
+        patches(params.patches),
+        hog(params.hog) {}
+
+  double fB() const { return calib.intrinsics.fx * calib.baseline_m; }
+  double pelvisY() const { return p.camera_height_m - 0.53 * person_height_m; }
+
+  // The person's full box (may extend past the image) centred at column u, range z.
+  cv::Rect2d boxAt(double u_px, double z_m) const { return boxAt(u_px, z_m, apparent_height_m); }
+  cv::Rect2d boxAt(double u_px, double z_m, double height_m) const {
+    const auto& K = calib.intrinsics;
+    const double top = K.cy + K.fy * (p.camera_height_m - height_m) / z_m;
+    const double bottom = K.cy + K.fy * p.camera_height_m / z_m;
+    const double w = K.fx * person_width_m / z_m;
+    return cv::Rect2d(u_px - 0.5 * w, top, w, bottom - top);
+  }
+  // Region whose patches measure the person's range: torso and legs, inside the silhouette.
+  static cv::Rect2d depthRegion(const cv::Rect2d& box) {
+    return cv::Rect2d(box.x + 0.2 * box.width, box.y + 0.15 * box.height, 0.6 * box.width,
+                      0.75 * box.height);
+  }
+  Eigen::Matrix2d measurementCov(double z_m, const Odometry& odom) const {
+    const double sx = z_m * p.lateral_sigma_px / calib.intrinsics.fx;
+    const double sz = z_m * z_m * p.disparity_sigma_px / fB() + 0.05;
+    return cameraCovarianceToOdom(sx, sz, odom);
+  }
+  Eigen::Vector3d cameraPoint(double u_px, double z_m) const {
+    const auto& K = calib.intrinsics;
+    return {(u_px - K.cx) * z_m / K.fx, pelvisY(), z_m};
+  }
+
+  // Range of the person in box: patches near expected_disparity (when > 0) or the dominant
+  // disparity otherwise. Returns false without a usable range.
+  bool measureRange(const StereoFrame& frame, const cv::Rect2d& box, double expected_z_m,
+                    double gate_m, double* z_m, double* ratio) {
+    const cv::Rect2d region = depthRegion(box);
+    double d_lo, d_hi;
+    if (expected_z_m > 0) {
+      const double zs = std::max(0.3, expected_z_m - p.surface_to_centre_m);
+      d_lo = fB() / (zs + 2 * gate_m + 0.5);
+      d_hi = fB() / std::max(0.3, zs - 2 * gate_m - 0.5);
+    } else {
+      d_lo = fB() / 15.0;
+      d_hi = fB() / 0.5;
+    }
+    d_hi = std::min(d_hi, 0.6 * frame.left.cols);
+    const auto samples = patches.measure(frame, region, d_lo, d_hi);
+    DepthAgreement a;
+    if (expected_z_m > 0) {
+      const double zs = std::max(0.3, expected_z_m - p.surface_to_centre_m);
+      const double d_ref = fB() / zs;
+      const double tol = std::max(1.0, d_ref - fB() / (zs + gate_m));
+      a = agreeWith(samples, d_ref, tol);
+    } else {
+      a = dominantDisparity(samples, 1.0);
+    }
+    *ratio = a.ratio;
+    if (a.inliers >= 3 && a.disparity_px > 0) {
+      *z_m = fB() / a.disparity_px + p.surface_to_centre_m;
+      return true;
+    }
+    // No textured patches at all: ask the region matcher, if it has an answer.
+    if (samples.size() < 3) {
+      const RegionRange rr = range.measure(frame, region);
+      if (rr.valid && rr.depth_m > 0) {
+        *z_m = rr.depth_m + p.surface_to_centre_m;
+        *ratio = rr.confidence;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Follows the top of the shirt so that the box shrinks while the person squats.
+  // Returns the apparent height for a person box at range z_m (the current one when the shirt
+  // top is not in view).
+  double measureHeight(const cv::Rect2d& box, double z_m) const {
+    const auto& K = calib.intrinsics;
+    const cv::Rect2d standing = boxAt(box.x + 0.5 * box.width, z_m, person_height_m);
+    const double shirt = appearance.shirtTop(standing, standing.y - 0.1 * standing.height,
+                                             standing.y + 0.65 * standing.height);
+    if (shirt <= 2) return apparent_height_m;
+    const double shirt_height_m = p.camera_height_m - (shirt - K.cy) * z_m / K.fy;
+    const double h = std::clamp(shirt_height_m + head_above_shirt_m, 0.5 * person_height_m,
+                                1.05 * person_height_m);
+    return apparent_height_m + 0.6 * (h - apparent_height_m);
+  }
+
+  void init(const StereoFrame& frame, const cv::Rect2d& box, const Odometry& odom) {
+    const auto& K = calib.intrinsics;
+    double z = 0, ratio = 0;
+    if (!measureRange(frame, box, 0, 0, &z, &ratio)) {
+      // No stereo: range from the box height, assuming a default person.
+      z = K.fy * p.default_person_height_m / std::max(1.0, box.height);
+    }
+    const double u = box.x + 0.5 * box.width;
+    person_height_m = box.y > 1 ? p.camera_height_m - (box.y - K.cy) * z / K.fy
+                                : p.default_person_height_m;
+    person_height_m = std::clamp(person_height_m, 1.0, 2.2);
+    person_width_m = std::clamp(box.width * z / K.fx, 0.3, 1.0);
+    apparent_height_m = person_height_m;
+    head_above_shirt_m = 0.17 * person_height_m;
+    kalman = GroundKalman(p.kalman);
+    kalman.init(cameraToOdom(cameraPoint(u, z), odom, p.mount), measurementCov(z, odom));
+    const cv::Rect2d full = boxAt(u, z);
+    appearance = AppearanceModel(p.appearance);
+    appearance.setFrame(frame.left, cv::Rect(clipped(full | box, frame.left)));
+    appearance.init(appearance.describe(full));
+    appearance.search(full, 0, 1);
+    const double shirt = appearance.shirtTop(full, full.y - 0.1 * full.height, full.y + 0.6 * full.height);
+    if (box.y > 1 && shirt > box.y)
+      head_above_shirt_m = std::clamp((shirt - box.y) * z / K.fy, 0.1, 0.5);
+    last_stamp_s = last_seen_s = frame.stamp_s;
+    last_seen_O = kalman.position();
+    frames = 0;
+    state = TrackState::kTracking;
+    last_confidence = 1;
+  }
+
+  void evaluate(const StereoFrame& frame, const Odometry& odom, Candidate& c, double z_pred,
+                double gate_m, bool lost, double t_unseen) {
+    double z = 0, ratio = 0;
+    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio)) return;
+    if (!lost && std::abs(z - z_pred) > gate_m) return;
+    if (!lost && ratio < p.min_depth_ratio) return;
+    c.z_m = z;
+    c.ratio = ratio;
+    c.height_m = measureHeight(c.box, z);
+    c.box = boxAt(c.u_px, z, c.height_m);
+    c.p_O = cameraToOdom(cameraPoint(c.u_px, z), odom, p.mount);
+    c.R_O = measurementCov(z, odom);
+    if (lost) {
+      if ((c.p_O - last_seen_O).norm() > 0.5 + p.max_target_speed_mps * t_unseen) return;
+    } else {
+      c.d2 = kalman.mahalanobis2(c.p_O, c.R_O);
+      if (c.d2 > p.gate_chi2) return;
+    }
+    c.parts = appearance.describe(c.box);
+    c.similarity = appearance.similarity(c.parts);
+    if (c.similarity < (lost ? p.reacquire_similarity : p.min_similarity)) return;
+    c.likelihood = appearance.likelihood(c.box);
+    c.score = c.likelihood + 0.25 * c.similarity + 0.1 * ratio - 0.005 * c.d2;
+  }
+
+  TargetEstimate update(const StereoFrame& frame, const Odometry& odom) {
+    const auto& K = calib.intrinsics;
+    const cv::Mat& img = frame.left;
+    kalman.predict(frame.stamp_s - last_stamp_s);
+    last_stamp_s = frame.stamp_s;
+    ++frames;
+    const double t_unseen = frame.stamp_s - last_seen_s;
+    const bool lost = state == TrackState::kLost;
+
+    Eigen::Vector3d p_pred_C = odomToCamera(kalman.position(), pelvisY(), odom, p.mount);
+    const double z_pred = std::max(0.4, p_pred_C.z());
+    const double u_pred = K.cx + K.fx * p_pred_C.x() / z_pred;
+    const cv::Rect2d pred_box = boxAt(u_pred, z_pred);
+    const double gate_m = std::max(p.depth_gate_min_m, p.depth_gate_frac * z_pred) +
+                          p.depth_gate_growth_mps * std::max(0.0, t_unseen);
+
+    // Search region: the prediction widened by its uncertainty; the whole width when lost.
+    const Eigen::Matrix2d P = kalman.positionCovariance();
+    const double sigma_m = std::sqrt(std::max(0.0, P.eigenvalues().real().maxCoeff()));
+    const int shift = lost ? img.cols
+                           : static_cast<int>(std::clamp(
+                                 std::max(p.search_margin_px + 3 * K.fx * sigma_m / z_pred, 0.3 * pred_box.width),
+                                 10.0, 0.5 * img.cols));
+    const cv::Rect2d pred_clip = clipped(pred_box, img);
+    const double roi_top = std::min(pred_box.y, boxAt(u_pred, z_pred, person_height_m).y) - 0.1 * pred_box.height;
+    cv::Rect roi(cv::Rect2d(pred_box.x - shift, roi_top, pred_box.width + 2 * shift,
+                            pred_box.br().y - roi_top));
+    if (lost) roi = cv::Rect(0, 0, img.cols, img.rows);
+    roi &= cv::Rect(0, 0, img.cols, img.rows);
+    appearance.setFrame(img, roi);
+
+    std::vector<Candidate> candidates;
+    const cv::Rect2d search_box = pred_clip.area() > 0 ? pred_box : boxAt(K.cx, z_pred);
+    for (const auto& hit : appearance.search(search_box, shift, 3)) {
+      Candidate c;
+      c.u_px = hit.box.x + 0.5 * hit.box.width;
+      c.box = hit.box;
+      candidates.push_back(c);
+    }
+    // HOG where the whole person should be in view; every frame while the target is missing.
+    const bool fits = pred_box.y >= 0 && pred_box.br().y <= img.rows;
+    const bool hog_now = state != TrackState::kTracking || frames % p.hog_every_frames == 0;
+    if (hog_now && (fits || lost)) {
+      cv::Rect hog_roi(cv::Rect2d(pred_box.x - shift - 16, pred_box.y - 0.15 * pred_box.height,
+                                  pred_box.width + 2 * shift + 32, 1.3 * pred_box.height));
+      if (lost) hog_roi = cv::Rect(0, 0, img.cols, img.rows);
+      // When lost, cycle the expected size through near, middle and far people.
+      double expected_h = pred_box.height;
+      if (lost) {
+        static constexpr double kSizes[] = {330, 220, 140};
+        expected_h = kSizes[frames % 3];
+      }
+      for (const auto& d : hog.detect(img, hog_roi, expected_h)) {
+        Candidate c;
+        c.u_px = d.box.x + 0.5 * d.box.width;
+        c.box = cv::Rect2d(c.u_px - 0.5 * search_box.width, d.box.y, search_box.width, d.box.height);
+        bool duplicate = false;
+        for (const auto& o : candidates) duplicate = duplicate || std::abs(o.u_px - c.u_px) < 0.15 * d.box.width;
+        if (!duplicate) candidates.push_back(c);
+      }
+    }
+
+    Candidate* best = nullptr;
+    for (auto& c : candidates) {
+      evaluate(frame, odom, c, z_pred, gate_m, lost, t_unseen);
+      if (c.score > -std::numeric_limits<double>::infinity() && (!best || c.score > best->score))
+        best = &c;
+    }
+
+    TargetEstimate e;
+    if (best) {
+      if (lost) kalman.init(best->p_O, best->R_O);
+      else kalman.update(best->p_O, best->R_O);
+      appearance.update(best->parts, best->ratio);
+      apparent_height_m = best->height_m;
+      last_seen_s = frame.stamp_s;
+      last_seen_O = kalman.position();
+      state = TrackState::kTracking;
+      const Eigen::Vector3d p_C = odomToCamera(kalman.position(), pelvisY(), odom, p.mount);
+      e.seen = true;
+      e.box = clipped(best->box, img);
+      e.p_CT = p_C;
+      e.has_position = true;
+      last_confidence = std::clamp(0.5 * best->similarity + 0.5 * best->ratio, 0.0, 1.0);
+      e.confidence = last_confidence;
+    } else {
+      state = t_unseen > p.lost_timeout_s ? TrackState::kLost : TrackState::kOccluded;
+      e.seen = false;
+      e.box = pred_clip;
+      e.p_CT = p_pred_C;
+      e.p_CT.z() = z_pred;
+      e.has_position = state == TrackState::kOccluded;
+      e.confidence = last_confidence * std::exp(-t_unseen / p.confidence_decay_s);
+      if (state == TrackState::kLost) e.confidence = 0;
+    }
+    e.state = state;
+    return e;
+  }
+};
+
+StereoPersonTracker::StereoPersonTracker(const TrackerContext& context,
+                                         const StereoPersonTrackerParams& params)
+    : impl_(std::make_unique<Impl>(context, params)) {}
+
+StereoPersonTracker::~StereoPersonTracker() = default;
+
+void StereoPersonTracker::doInit(const StereoFrame& frame, const cv::Rect2d& initial_box,
+                                 const Odometry& odom) {
+  impl_->init(frame, initial_box, odom);
+}
+
+TargetEstimate StereoPersonTracker::doUpdate(const StereoFrame& frame, const Odometry& odom) {
+  return impl_->update(frame, odom);
+}
+
+}  // namespace followsim
