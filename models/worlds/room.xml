@@ -26,7 +26,7 @@
 
   <visual>
     <global offwidth="640" offheight="480"/>
-    <quality shadowsize="2048" offsamples="0"/>
+    <quality shadowsize="2048" offsamples="0" numslices="14" numstacks="8" numquads="1"/>
     <map znear="0.01" zfar="60"/>
     <headlight ambient="0.4 0.4 0.4" diffuse="0.35 0.35 0.35" specular="0.05 0.05 0.05"/>
   </visual>
