@@ -2,7 +2,10 @@
 
 #include <GL/gl.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/mujoco_util.h"
@@ -13,6 +16,7 @@ namespace followsim {
 namespace {
 constexpr int kMaxSceneGeoms = 4000;
 constexpr int kRobotGeomGroup = 1;  // models/robot.xml: the robot's own body is hidden from its cameras
+constexpr int kMaskSlices = 10, kMaskStacks = 5;
 }  // namespace
 
 StereoRenderer::StereoRenderer(World& world, const CameraConfig& camera)
@@ -29,6 +33,16 @@ StereoRenderer::StereoRenderer(World& world, const CameraConfig& camera)
   mjv_makeScene(m, &scene_, kMaxSceneGeoms);
   mjr_makeContext(m, &context_, mjFONTSCALE_100);
   throwIfMujocoFailed("making MuJoCo's rendering context");
+  // The mask pass draws from coarser built-in meshes: llvmpipe's cost grows with triangles,
+  // and 10 slices keep a limb's outline within 5 % of its radius (under a pixel beyond 1.3 m).
+  const int slices = m->vis.quality.numslices, stacks = m->vis.quality.numstacks;
+  m->vis.quality.numslices = std::min(slices, kMaskSlices);
+  m->vis.quality.numstacks = std::min(stacks, kMaskStacks);
+  mjr_defaultContext(&mask_context_);
+  mjr_makeContext(m, &mask_context_, mjFONTSCALE_100);
+  m->vis.quality.numslices = slices;
+  m->vis.quality.numstacks = stacks;
+  throwIfMujocoFailed("making MuJoCo's rendering context for the mask pass");
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width_ ||
       context_.offHeight < height_)
@@ -56,30 +70,105 @@ StereoRenderer::StereoRenderer(World& world, const CameraConfig& camera)
 }
 
 StereoRenderer::~StereoRenderer() {
+  mjr_freeContext(&mask_context_);
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
 }
 
-void StereoRenderer::draw(int camera_id, bool segmentation) {
-  camera_.fixedcamid = camera_id;
+namespace {
+
+// Where in the image a person can be, and how far: the mask pass needs nothing else.
+struct ScreenRegion {
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;  // pixels
+  double z_max = 0;                                  // metres along the optical axis
+  bool overlaps(double a0, double b0, double a1, double b1, double z_min) const {
+    return z_min <= z_max && a1 >= u0 && a0 <= u1 && b1 >= v0 && b0 <= v1;
+  }
+};
+
+constexpr double kLimbMargin_m = 0.25;  // skeleton points lie inside limbs this thick, or less
+
+// One region per person in view.
+std::vector<ScreenRegion> peopleRegions(const World& world, int which) {
+  std::vector<ScreenRegion> regions;
+  const Eigen::Isometry3d X_CW = world.cameraPose_W(which).inverse();
+  const CameraIntrinsics& k = world.calibration().intrinsics;
+  for (int i = 0; i < world.personCount(); ++i) {
+    ScreenRegion r;
+    for (const auto& p_W : world.personSkeleton_W(i)) {
+      const Eigen::Vector3d p = X_CW * p_W;
+      r.z_max = std::max(r.z_max, p.z() + kLimbMargin_m);
+      if (p.z() <= kLimbMargin_m) {
+        // A person at the camera may cover the whole image.
+        r.u0 = r.v0 = -1e9;
+        r.u1 = r.v1 = 1e9;
+        continue;
+      }
+      const double m = k.fx * kLimbMargin_m / (p.z() - kLimbMargin_m);
+      const Eigen::Vector2d uv = k.project(p);
+      r.u0 = std::min(r.u0, uv.x() - m);
+      r.u1 = std::max(r.u1, uv.x() + m);
+      r.v0 = std::min(r.v0, uv.y() - m);
+      r.v1 = std::max(r.v1, uv.y() + m);
+    }
+    if (r.u1 >= 0 && r.u0 <= k.width && r.v1 >= 0 && r.v0 <= k.height) regions.push_back(r);
+  }
+  return regions;
+}
+
+}  // namespace
+
+void StereoRenderer::draw(int which, bool segmentation) {
+  camera_.fixedcamid = world_.cameraId(which);
   scene_.flags[mjRND_SEGMENT] = segmentation;
   scene_.flags[mjRND_IDCOLOR] = segmentation;
   mjv_updateScene(world_.model(), const_cast<mjData*>(world_.data()), &option_, nullptr, &camera_,
                   mjCAT_ALL, &scene_);
-  if (segmentation) {
-    // Floor and ceiling can hide no one but fill most pixels: leave them out of the mask pass.
-    int kept = 0;
-    for (int g = 0; g < scene_.ngeom; ++g) {
-      const mjvGeom& geom = scene_.geoms[g];
-      const bool skip = geom.objtype == mjOBJ_GEOM &&
-                        (world_.ownerOfGeom(geom.objid) == GeomOwner::kFloor ||
-                         world_.ownerOfGeom(geom.objid) == GeomOwner::kCeiling);
-      if (!skip) scene_.geoms[kept++] = geom;
+  // Leave out what cannot show (MuJoCo does not cull, and on llvmpipe every geom drawn costs
+  // tens of microseconds): geoms wholly outside the view; and in the mask pass everything that
+  // cannot hide a person: the floor and ceiling, and whatever lies outside every person's part
+  // of the view or behind it.
+  const Eigen::Isometry3d X_CW = world_.cameraPose_W(which).inverse();
+  const CameraIntrinsics& k = world_.calibration().intrinsics;
+  std::vector<ScreenRegion> regions;
+  if (segmentation) regions = peopleRegions(world_, which);
+  int kept = 0;
+  for (int g = 0; g < scene_.ngeom; ++g) {
+    const mjvGeom& geom = scene_.geoms[g];
+    const GeomOwner owner = geom.objtype == mjOBJ_GEOM ? world_.ownerOfGeom(geom.objid) : GeomOwner::kOther;
+    bool skip = segmentation && (owner == GeomOwner::kFloor || owner == GeomOwner::kCeiling);
+    if (!skip && geom.modelrbound > 0) {
+      const Eigen::Vector3d p = X_CW * Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]);
+      const double r = geom.modelrbound;
+      // Screen extent of the bounding sphere (conservative), or the whole view when the
+      // sphere reaches the camera.
+      double u0 = 0, u1 = k.width, v0 = 0, v1 = k.height;
+      if (p.z() + r <= 0) {
+        skip = true;
+      } else if (p.z() - r > 0.05) {
+        const double zn = p.z() - r;
+        u0 = k.cx + k.fx * std::min((p.x() - r) / zn, (p.x() - r) / (p.z() + r));
+        u1 = k.cx + k.fx * std::max((p.x() + r) / zn, (p.x() + r) / (p.z() + r));
+        v0 = k.cy + k.fy * std::min((p.y() - r) / zn, (p.y() - r) / (p.z() + r));
+        v1 = k.cy + k.fy * std::max((p.y() + r) / zn, (p.y() + r) / (p.z() + r));
+      }
+      if (!skip) {
+        const bool in_view = u1 >= 0 && u0 <= k.width && v1 >= 0 && v0 <= k.height;
+        // An occluder matters only in front of some person, over its part of the image.
+        const bool near_people =
+            owner == GeomOwner::kPerson ||
+            std::any_of(regions.begin(), regions.end(),
+                        [&](const ScreenRegion& s) { return s.overlaps(u0, v0, u1, v1, p.z() - r); });
+        skip = !in_view || (segmentation && !near_people);
+      }
     }
-    scene_.ngeom = kept;
+    if (!skip) scene_.geoms[kept++] = geom;
   }
+  scene_.ngeom = kept;
   const mjrRect viewport{0, 0, width_, height_};
-  mjr_render(viewport, &scene_, &context_);
+  mjrContext& context = segmentation ? mask_context_ : context_;
+  mjr_setBuffer(mjFB_OFFSCREEN, &context);
+  mjr_render(viewport, &scene_, &context);
 }
 
 void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_left) {
@@ -88,7 +177,7 @@ void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_
   for (int c = 0; c < 2; ++c) {
     cv::Mat& out = c == 0 ? left : right;
     const bool with_depth = c == 0 && depth_left;
-    draw(world_.cameraId(c), false);
+    draw(c, false);
     mjr_readPixels(rgb_.data(), with_depth ? zbuffer_.data() : nullptr, viewport, &context_);
     // OpenGL rows run bottom-up: flip once, here.
     cv::flip(rgb, out, 0);
@@ -117,8 +206,8 @@ void StereoRenderer::renderInstances(cv::Mat& mask_left, cv::Mat* mask_right) {
   const mjrRect viewport{0, 0, width_, height_};
   for (int c = 0; c < (mask_right ? 2 : 1); ++c) {
     cv::Mat& out = c == 0 ? mask_left : *mask_right;
-    draw(world_.cameraId(c), true);
-    mjr_readPixels(rgb_.data(), nullptr, viewport, &context_);
+    draw(c, true);
+    mjr_readPixels(rgb_.data(), nullptr, viewport, &mask_context_);
     // The colour of a pixel is its scene geom's segid + 1; map that to a person.
     int max_segid = 0;
     for (int g = 0; g < scene_.ngeom; ++g) max_segid = std::max(max_segid, scene_.geoms[g].segid);

@@ -39,14 +39,16 @@ class StereoRenderer {
   void renderInstances(cv::Mat& mask_left, cv::Mat* mask_right);
 
  private:
-  void draw(int camera_id, bool segmentation);
+  // Updates the scene for camera `which` (0 left, 1 right), culls it, and renders it.
+  void draw(int which, bool segmentation);
 
   World& world_;
   int width_, height_;
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
-  mjrContext context_;
+  mjrContext context_;       // colour passes
+  mjrContext mask_context_;  // mask passes: coarser meshes
   std::vector<unsigned char> rgb_;
   std::vector<float> zbuffer_;
   std::vector<unsigned short> segment_to_mask_;

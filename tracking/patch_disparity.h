@@ -18,7 +18,7 @@ struct PatchDisparityParams {
   int grid_rows = 9;           // patches down the region
   int min_patch_px = 7;        // patch side, odd; scaled with the region between these
   int max_patch_px = 13;
-  double min_texture = 4.0;    // mean |horizontal grey gradient| a patch needs, grey levels
+  double min_texture = 2.0;    // mean |horizontal grey gradient| a patch needs, grey levels
   double uniqueness = 0.8;     // best SAD must be below this share of the best outside +-1 px
 };
 

@@ -90,7 +90,7 @@ struct StereoPersonTracker::Impl {
   // Range of the person in box: patches near expected_disparity (when > 0) or the dominant
   // disparity otherwise. Returns false without a usable range.
   bool measureRange(const StereoFrame& frame, const cv::Rect2d& box, double expected_z_m,
-                    double gate_m, double* z_m, double* ratio) {
+                    double gate_m, double* z_m, double* ratio, int* samples_out) {
     const cv::Rect2d region = depthRegion(box);
     double d_lo, d_hi;
     if (expected_z_m > 0) {
@@ -113,7 +113,8 @@ struct StereoPersonTracker::Impl {
       a = dominantDisparity(samples, 1.0);
     }
     *ratio = a.ratio;
-    if (a.inliers >= 3 && a.disparity_px > 0) {
+    *samples_out = a.samples;
+    if ((a.inliers >= 3 || (a.inliers >= 1 && 2 * a.inliers >= a.samples)) && a.disparity_px > 0) {
       *z_m = fB() / a.disparity_px + p.surface_to_centre_m;
       return true;
     }
@@ -147,7 +148,8 @@ struct StereoPersonTracker::Impl {
   void init(const StereoFrame& frame, const cv::Rect2d& box, const Odometry& odom) {
     const auto& K = calib.intrinsics;
     double z = 0, ratio = 0;
-    if (!measureRange(frame, box, 0, 0, &z, &ratio)) {
+    int n = 0;
+    if (!measureRange(frame, box, 0, 0, &z, &ratio, &n)) {
       // No stereo: range from the box height, assuming a default person.
       z = K.fy * p.default_person_height_m / std::max(1.0, box.height);
     }
@@ -178,15 +180,28 @@ struct StereoPersonTracker::Impl {
   void evaluate(const StereoFrame& frame, const Odometry& odom, Candidate& c, double z_pred,
                 double gate_m, bool lost, double t_unseen) {
     double z = 0, ratio = 0;
-    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio)) return;
+    bool bearing_only = false;
+    int n = 0;
+    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio, &n)) {
+      // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
+      // the predicted range, if nothing nearer was seen there (ratio counts patches in the gate).
+      if (lost || n > 1) return;
+      bearing_only = true;
+      z = z_pred;
+    }
     if (!lost && std::abs(z - z_pred) > gate_m) return;
-    if (!lost && ratio < p.min_depth_ratio) return;
+    if (!lost && !bearing_only && ratio < p.min_depth_ratio) return;
     c.z_m = z;
     c.ratio = ratio;
     c.height_m = measureHeight(c.box, z);
     c.box = boxAt(c.u_px, z, c.height_m);
     c.p_O = cameraToOdom(cameraPoint(c.u_px, z), odom, p.mount);
     c.R_O = measurementCov(z, odom);
+    if (bearing_only) {
+      const double sx = z * p.lateral_sigma_px / calib.intrinsics.fx;
+      c.R_O = cameraCovarianceToOdom(sx, 1.0, odom);
+      c.ratio = 0;  // never learn from it
+    }
     if (lost) {
       if ((c.p_O - last_seen_O).norm() > 0.5 + p.max_target_speed_mps * t_unseen) return;
     } else {

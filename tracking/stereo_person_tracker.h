@@ -22,7 +22,7 @@ struct StereoPersonTrackerParams {
   CameraMount mount;               // left camera on the robot (ground plane)
   double camera_height_m = 1.0;    // left camera above the floor
   double default_person_height_m = 1.75;  // when the first box is cut off at the top
-  double surface_to_centre_m = 0.1;  // the pelvis lies this far behind the visible surface
+  double surface_to_centre_m = 0.0;  // added to the patch range (0: patch edges already read ~0.04 m deep)
   GroundKalmanParams kalman{3.0};  // people stop, start and sway: 3 m/s^2 white acceleration
   AppearanceParams appearance;
   PatchDisparityParams patches;
@@ -32,9 +32,9 @@ struct StereoPersonTrackerParams {
   double depth_gate_min_m = 0.3;   // candidates outside predicted range +- max(min, frac * range)
   double depth_gate_frac = 0.10;
   double depth_gate_growth_mps = 0.5;  // the gate widens by this per second unseen
-  double min_depth_ratio = 0.25;   // a candidate needs this share of patches at the gated depth
+  double min_depth_ratio = 0.15;   // a candidate needs this share of patches at the gated depth
   double gate_chi2 = 13.8;         // Mahalanobis gate (99.9 % for 2 degrees of freedom)
-  double min_similarity = 0.5;     // appearance NCC a tracked candidate needs
+  double min_similarity = 0.4;     // appearance NCC a tracked candidate needs
   double reacquire_similarity = 0.75;  // ... and a candidate that re-acquires a lost target
   double max_target_speed_mps = 2.0;   // re-acquisition: reach from the last seen position
   int hog_every_frames = 3;        // HOG around the prediction every n-th frame while tracking
