@@ -20,7 +20,8 @@ class Tracker {
   // Starts tracking the person inside initial_box (left image, pixels).
   // Throws std::invalid_argument when the frame is empty or the box lies outside it.
   void init(const StereoFrame& frame, const cv::Rect2d& initial_box, const Odometry& odom);
-  // One estimate per frame. Throws std::logic_error before init().
+  // One estimate per frame. Throws std::logic_error before init(). The frame's images are only
+  // valid during the call (the loop renders into the same buffers): clone what you keep.
   TargetEstimate update(const StereoFrame& frame, const Odometry& odom);
 
   virtual std::string name() const = 0;
