@@ -20,51 +20,38 @@
       <geom name="person_pelvis" type="ellipsoid" pos="0 0 0.0525" size="0.1138 0.182 0.1138" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_torso" mocap="true" pos="0 0 1.0499" quat="1 0 0 0">
-      <geom name="person_torso" type="ellipsoid" pos="0 0 0.2625" size="0.1138 0.1978 0.1575" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_torso_1" type="ellipsoid" pos="0 0 0.105" size="0.1032 0.1663 0.175" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_torso_2" type="capsule" fromto="-0.0171 0.1505 0.3815 -0.0171 -0.1505 0.3815" size="0.0796" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_torso" type="ellipsoid" pos="0 0 0.2363" size="0.112 0.2363 0.2363" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_head" mocap="true" pos="0 0 1.4524" quat="1 0 0 0">
-      <geom name="person_head" type="ellipsoid" pos="0 0 0.182" size="0.1085 0.0927 0.1155" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_head_1" type="ellipsoid" pos="-0.013 0 0.2086" size="0.1172 0.102 0.0947" rgba="0.15 0.1 0.05 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_head_2" type="capsule" fromto="0 0 -0.0189 0 0 0.0931" size="0.063" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_head" type="ellipsoid" pos="0 0 0.1575" size="0.1085 0.0927 0.14" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_head_1" type="ellipsoid" pos="-0.013 0 0.2079" size="0.1172 0.102 0.0952" rgba="0.15 0.1 0.05 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_upper_arm_l" mocap="true" pos="0 0.175 1.4314" quat="0.9981 0.061 0 0">
-      <geom name="person_upper_arm_l" type="capsule" fromto="0 0 0 0 0 -0.3255" size="0.0613" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_upper_arm_l" type="capsule" fromto="0 0 -0.0123 0 0 -0.3255" size="0.0613" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_lower_arm_l" mocap="true" pos="0 0.2147 1.1083" quat="0.9927 0.0607 -0.1043 -0.0064">
-      <geom name="person_lower_arm_l" type="capsule" fromto="0 0 0 0 0 -0.2555" size="0.049" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_lower_arm_l_1" type="capsule" fromto="0 0 -0.2765 0 0 -0.4095" size="0.035" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_lower_arm_l" type="capsule" fromto="0 0 0 0 0 -0.4025" size="0.042" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_upper_arm_r" mocap="true" pos="0 -0.175 1.4314" quat="0.9981 -0.061 0 0">
-      <geom name="person_upper_arm_r" type="capsule" fromto="0 0 0 0 0 -0.3255" size="0.0613" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_upper_arm_r" type="capsule" fromto="0 0 -0.0123 0 0 -0.3255" size="0.0613" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_lower_arm_r" mocap="true" pos="0 -0.2147 1.1083" quat="0.9927 -0.0607 -0.1043 0.0064">
-      <geom name="person_lower_arm_r" type="capsule" fromto="0 0 0 0 0 -0.2555" size="0.049" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_lower_arm_r_1" type="capsule" fromto="0 0 -0.2765 0 0 -0.4095" size="0.035" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_lower_arm_r" type="capsule" fromto="0 0 0 0 0 -0.4025" size="0.042" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_thigh_l" mocap="true" pos="0 0.0875 0.9274" quat="1 0.0087 0 0">
-      <geom name="person_thigh_l" type="capsule" fromto="0 0 0 0 0 -0.1501" size="0.1103" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_thigh_l_1" type="capsule" fromto="0 0 -0.0858 0 0 -0.2787" size="0.0954" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_thigh_l_2" type="capsule" fromto="0 0 -0.2144 0 0 -0.4288" size="0.0805" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_thigh_l" type="capsule" fromto="0 0 0 0 0 -0.4288" size="0.0927" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_shin_l" mocap="true" pos="0 0.095 0.4987" quat="1 0.0087 0 0">
-      <geom name="person_shin_l" type="capsule" fromto="0 0 0 0 0 -0.1722" size="0.077" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_shin_l_1" type="capsule" fromto="0 0 -0.1291 0 0 -0.3013" size="0.0683" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_shin_l_2" type="capsule" fromto="0 0 -0.2583 0 0 -0.3948" size="0.0595" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_shin_l" type="capsule" fromto="0 0 0 0 0 -0.3895" size="0.0683" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_foot_l" mocap="true" pos="0 0.1025 0.0683" quat="0.999 0 0 0.0436">
       <geom name="person_foot_l" type="box" pos="0.0718 0 -0.0307" size="0.133 0.0481 0.0375" rgba="0.08 0.08 0.08 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_thigh_r" mocap="true" pos="0 -0.0875 0.9274" quat="1 -0.0087 0 0">
-      <geom name="person_thigh_r" type="capsule" fromto="0 0 0 0 0 -0.1501" size="0.1103" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_thigh_r_1" type="capsule" fromto="0 0 -0.0858 0 0 -0.2787" size="0.0954" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_thigh_r_2" type="capsule" fromto="0 0 -0.2144 0 0 -0.4288" size="0.0805" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_thigh_r" type="capsule" fromto="0 0 0 0 0 -0.4288" size="0.0927" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_shin_r" mocap="true" pos="0 -0.095 0.4987" quat="1 -0.0087 0 0">
-      <geom name="person_shin_r" type="capsule" fromto="0 0 0 0 0 -0.1722" size="0.077" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_shin_r_1" type="capsule" fromto="0 0 -0.1291 0 0 -0.3013" size="0.0683" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
-      <geom name="person_shin_r_2" type="capsule" fromto="0 0 -0.2583 0 0 -0.3948" size="0.0595" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_shin_r" type="capsule" fromto="0 0 0 0 0 -0.3895" size="0.0683" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_foot_r" mocap="true" pos="0 -0.1025 0.0683" quat="0.999 0 0 -0.0436">
       <geom name="person_foot_r" type="box" pos="0.0718 0 -0.0307" size="0.133 0.0481 0.0375" rgba="0.08 0.08 0.08 1" contype="0" conaffinity="2" group="2"/>

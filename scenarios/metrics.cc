@@ -199,29 +199,11 @@ int idSwitches(const std::vector<TickRecord>& ticks, const std::vector<TickScore
   return switches;
 }
 
-void otbScores(const std::vector<TickScore>& scores, TrackingMetrics& m) {
-  std::vector<const TickScore*> visible;
+void visibleOtbScores(const std::vector<TickScore>& scores, TrackingMetrics& m) {
+  std::vector<FrameScore> visible;
   for (const auto& s : scores)
-    if (s.visible) visible.push_back(&s);
-  if (visible.empty()) return;
-  const double n = static_cast<double>(visible.size());
-  for (int d = 0; d <= kPrecisionMaxPx; ++d) {
-    const auto hits = std::count_if(visible.begin(), visible.end(),
-                                    [&](const TickScore* s) { return s->centre_error_px <= d; });
-    m.precision_curve.push_back(static_cast<double>(hits) / n);
-  }
-  double sum = 0;
-  for (int k = 0; k <= kSuccessSteps; ++k) {
-    const double threshold = static_cast<double>(k) / kSuccessSteps;
-    const auto hits = std::count_if(visible.begin(), visible.end(),
-                                    [&](const TickScore* s) { return s->iou > threshold; });
-    m.success_curve.push_back(static_cast<double>(hits) / n);
-    sum += m.success_curve.back();
-  }
-  m.precision_20px = m.precision_curve[20];
-  m.precision_50px = m.precision_curve[50];
-  m.success_50 = m.success_curve[kSuccessSteps / 2];
-  m.auc = sum / static_cast<double>(m.success_curve.size());
+    if (s.visible) visible.push_back({s.centre_error_px, s.iou});
+  otbScores(visible, m);
 }
 
 TrackingMetrics tracking(const std::vector<TickRecord>& ticks, const std::vector<double>& dt) {
@@ -236,7 +218,7 @@ TrackingMetrics tracking(const std::vector<TickRecord>& ticks, const std::vector
   if (m.visible_ticks > 0) lossEvents(ticks, scores, dt, m);
   reacquisitions(ticks, scores, m);
   m.id_switches = idSwitches(ticks, scores);
-  otbScores(scores, m);
+  visibleOtbScores(scores, m);
   return m;
 }
 
@@ -269,6 +251,35 @@ nlohmann::json nums(const std::vector<double>& values) {
 }
 
 }  // namespace
+
+FrameScore scoreFrame(const std::optional<cv::Rect2d>& predicted, const cv::Rect2d& truth) {
+  if (!predicted) return {};
+  return {centreError(*predicted, truth), iou(*predicted, truth)};
+}
+
+void otbScores(const std::vector<FrameScore>& frames, TrackingMetrics& m) {
+  if (frames.empty()) return;
+  const double n = static_cast<double>(frames.size());
+  m.precision_curve.clear();
+  m.success_curve.clear();
+  for (int d = 0; d <= kPrecisionMaxPx; ++d) {
+    const auto hits = std::count_if(frames.begin(), frames.end(),
+                                    [&](const FrameScore& s) { return s.centre_error_px <= d; });
+    m.precision_curve.push_back(static_cast<double>(hits) / n);
+  }
+  double sum = 0;
+  for (int k = 0; k <= kSuccessSteps; ++k) {
+    const double threshold = static_cast<double>(k) / kSuccessSteps;
+    const auto hits = std::count_if(frames.begin(), frames.end(),
+                                    [&](const FrameScore& s) { return s.iou > threshold; });
+    m.success_curve.push_back(static_cast<double>(hits) / n);
+    sum += m.success_curve.back();
+  }
+  m.precision_20px = m.precision_curve[20];
+  m.precision_50px = m.precision_curve[50];
+  m.success_50 = m.success_curve[kSuccessSteps / 2];
+  m.auc = sum / static_cast<double>(m.success_curve.size());
+}
 
 Metrics computeMetrics(const std::vector<TickRecord>& ticks, const ScenarioSpec& spec) {
   Metrics m;

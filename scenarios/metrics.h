@@ -30,6 +30,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,19 @@ struct TrackingMetrics {
   std::vector<double> precision_curve;  // at 0, 1, ..., 50 px; empty without visible ticks
   std::vector<double> success_curve;    // at IoU 0, 0.05, ..., 1.0; empty without visible ticks
 };
+
+// One frame scored against the ground truth: the centre error (pixels) and IoU of the predicted
+// box with the true one. A frame without a prediction has infinite centre error and IoU 0.
+struct FrameScore {
+  double centre_error_px = INFINITY;
+  double iou = 0;
+};
+FrameScore scoreFrame(const std::optional<cv::Rect2d>& predicted, const cv::Rect2d& truth);
+
+// The OTB fields of `metrics` (precision_curve, success_curve, precision_20px, precision_50px,
+// success_50, auc) over the scored frames, as defined above; untouched when `frames` is empty.
+// computeMetrics uses it on the visible ticks; `followsim eval` on a dataset's frames.
+void otbScores(const std::vector<FrameScore>& frames, TrackingMetrics& metrics);
 
 struct SafetyMetrics {
   int collisions = 0;                 // contact episodes

@@ -8,7 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/person_model.h"
 #include "sim/person_script.h"
 
 namespace followsim {
@@ -23,6 +22,46 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const char
   return id;
 }
 
+// Geom owners by name and tree; the same rule serves the render and the physics model (person
+// bodies, parts or proxies, are named "personI_...").
+void classifyGeoms(const mjModel* m, int robot_body, std::vector<GeomOwner>* owner,
+                   std::vector<int>* person) {
+  owner->assign(m->ngeom, GeomOwner::kOther);
+  if (person) person->assign(m->ngeom, -1);
+  const int robot_root = m->body_rootid[robot_body];
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int body = m->geom_bodyid[g];
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    GeomOwner& o = (*owner)[g];
+    if (m->body_rootid[body] == robot_root) {
+      o = GeomOwner::kRobot;
+    } else if (body == 0) {
+      const std::string n = name ? name : "";
+      o = n == "floor" ? GeomOwner::kFloor : n == "ceiling" ? GeomOwner::kCeiling : GeomOwner::kObstacle;
+    } else if (const char* bname = mj_id2name(m, mjOBJ_BODY, body);
+               bname && std::string(bname).rfind("person", 0) == 0) {
+      if (person) (*person)[g] = std::atoi(bname + 6);
+      o = GeomOwner::kPerson;
+    } else if (m->body_mocapid[body] < 0 && m->body_weldid[body] == 0) {
+      o = GeomOwner::kObstacle;  // static bodies of the world (furniture)
+    }
+  }
+}
+
+void checkTimestep(const mjModel* m, const std::string& world) {
+  if (std::abs(m->opt.timestep - 1.0 / World::kPhysicsRateHz) > 1e-9)
+    throw std::runtime_error(fmt::format("world '{}' sets timestep {} s; followsim runs physics "
+                                         "at 500 Hz (timestep 0.002)", world, m->opt.timestep));
+}
+
+std::filesystem::path worldFile(const SceneConfig& config) {
+  const auto file = modelsDir() / "worlds" / (config.world + ".xml");
+  if (!std::filesystem::is_regular_file(file))
+    throw std::runtime_error(fmt::format("world '{}' not found: no file {}", config.world,
+                                         file.string()));
+  return file;
+}
+
 // OpenCV camera axes (x right, y down, z forward) expressed in MuJoCo's camera frame
 // (x right, y up, looking along -z).
 const Eigen::Matrix3d kCvFromMujocoCam = Eigen::Vector3d(1, -1, -1).asDiagonal();
@@ -35,10 +74,7 @@ std::filesystem::path modelsDir() {
 }
 
 std::string composeSceneXml(const SceneConfig& config) {
-  const auto world_file = modelsDir() / "worlds" / (config.world + ".xml");
-  if (!std::filesystem::is_regular_file(world_file))
-    throw std::runtime_error(fmt::format("world '{}' not found: no file {}", config.world,
-                                         world_file.string()));
+  worldFile(config);
   std::ostringstream xml;
   xml << "<mujoco model=\"followsim scene\">\n";
   xml << "  <include file=\"" << config.world << ".xml\"/>\n";
@@ -49,39 +85,74 @@ std::string composeSceneXml(const SceneConfig& config) {
   return xml.str();
 }
 
+std::string composePhysicsXml(const SceneConfig& config) {
+  worldFile(config);
+  std::ostringstream xml;
+  xml << "<mujoco model=\"followsim physics\">\n";
+  xml << "  <include file=\"" << config.world << ".xml\"/>\n";
+  xml << "  <worldbody>\n";
+  for (size_t i = 0; i < config.people.size(); ++i) {
+    const PersonShape shape = PersonShape::fromHeight(config.people[i].height_m);
+    const double shoulder_m = shape.hip_height_m + shape.lumbar_above_hip_m + shape.torso_length_m -
+                              shape.shoulder_below_neck_m;
+    const double radius_m = 0.25 * shape.height_m / 1.75;
+    const PersonState start = PersonScript(config.people[i]).at(0);
+    // Capsule axis from the floor to the shoulder minus its cap, so its top is at the shoulders.
+    xml << fmt::format(
+        "    <body name=\"person{0}_proxy\" mocap=\"true\" pos=\"{1:.6f} {2:.6f} 0\">\n"
+        "      <geom name=\"person{0}_proxy\" type=\"capsule\" size=\"{3:.6f}\" "
+        "fromto=\"0 0 0 0 0 {4:.6f}\" contype=\"0\" conaffinity=\"2\" group=\"5\"/>\n"
+        "    </body>\n",
+        i, start.position.x(), start.position.y(), radius_m, shoulder_m - radius_m);
+  }
+  xml << "  </worldbody>\n</mujoco>\n";
+  return xml.str();
+}
+
 World::World(const SceneConfig& config) : config_(config) {
-  model_ = loadModelFromXml(composeSceneXml(config),
-                            (modelsDir() / "worlds" / "followsim_scene.xml").string());
+  const std::string virtual_path = (modelsDir() / "worlds" / "followsim_scene.xml").string();
+  model_ = loadModelFromXml(composeSceneXml(config), virtual_path);
+  physics_model_ = loadModelFromXml(composePhysicsXml(config), virtual_path);
   mjModel* m = model_.get();
-  if (std::abs(m->opt.timestep - 1.0 / kPhysicsRateHz) > 1e-9)
-    throw std::runtime_error(fmt::format("world '{}' sets timestep {} s; followsim runs physics "
-                                         "at 500 Hz (timestep 0.002)", config.world, m->opt.timestep));
+  mjModel* pm = physics_model_.get();
+  checkTimestep(pm, config.world);
   data_.reset(mj_makeData(m));
+  physics_data_.reset(mj_makeData(pm));
+  // People are mocap in both models and add no joints: the robot's state copies as a whole.
+  if (m->nq != pm->nq || m->nv != pm->nv)
+    throw std::logic_error(fmt::format("render and physics models differ in nq ({} / {}) or nv "
+                                       "({} / {})", m->nq, pm->nq, m->nv, pm->nv));
 
   // Robot.
-  robot_body_ = requireId(m, mjOBJ_BODY, "robot_base", "body");
-  const int free_joint = requireId(m, mjOBJ_JOINT, "robot_free", "joint");
-  robot_qpos_ = m->jnt_qposadr[free_joint];
+  robot_body_ = requireId(pm, mjOBJ_BODY, "robot_base", "body");
+  const int free_joint = requireId(pm, mjOBJ_JOINT, "robot_free", "joint");
+  robot_qpos_ = pm->jnt_qposadr[free_joint];
+  if (m->jnt_qposadr[requireId(m, mjOBJ_JOINT, "robot_free", "joint")] != robot_qpos_)
+    throw std::logic_error("render and physics models place the robot's free joint differently");
   const char* wheel_joint[2] = {"left_wheel", "right_wheel"};
   const char* wheel_motor[2] = {"left_wheel_motor", "right_wheel_motor"};
   const char* wheel_body[2] = {"left_wheel_body", "right_wheel_body"};
   Eigen::Vector3d wheel_pos[2];
-  mj_forward(m, data_.get());
+  mj_kinematics(pm, physics_data_.get());
   for (int w = 0; w < 2; ++w) {
-    const int j = requireId(m, mjOBJ_JOINT, wheel_joint[w], "joint");
-    wheel_qvel_[w] = m->jnt_dofadr[j];
-    wheel_actuator_[w] = requireId(m, mjOBJ_ACTUATOR, wheel_motor[w], "actuator");
-    const int b = requireId(m, mjOBJ_BODY, wheel_body[w], "body");
-    wheel_pos[w] = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * b);
+    const int j = requireId(pm, mjOBJ_JOINT, wheel_joint[w], "joint");
+    wheel_qvel_[w] = pm->jnt_dofadr[j];
+    wheel_actuator_[w] = requireId(pm, mjOBJ_ACTUATOR, wheel_motor[w], "actuator");
+    const int b = requireId(pm, mjOBJ_BODY, wheel_body[w], "body");
+    wheel_pos[w] = Eigen::Map<const Eigen::Vector3d>(physics_data_->xpos + 3 * b);
   }
-  const int wheel_geom = requireId(m, mjOBJ_GEOM, "left_wheel_geom", "geom");
-  wheel_radius_m_ = m->geom_size[3 * wheel_geom];
+  const int wheel_geom = requireId(pm, mjOBJ_GEOM, "left_wheel_geom", "geom");
+  wheel_radius_m_ = pm->geom_size[3 * wheel_geom];
   wheel_separation_m_ = (wheel_pos[0] - wheel_pos[1]).norm();
 
-  // Cameras: place them at the configured height and baseline, in the robot frame, before the
-  // robot is moved to its start (the base is still at the model's origin, unrotated).
+  // Cameras (render model only: physics never looks through them): place them at the configured
+  // height and baseline, in the robot frame, before the robot is moved to its start (the base is
+  // still at the model's origin, unrotated).
+  const int render_robot_body = requireId(m, mjOBJ_BODY, "robot_base", "body");
+  mj_kinematics(m, data_.get());
+  mj_camlight(m, data_.get());
   const char* camera_name[2] = {"left_camera", "right_camera"};
-  const Eigen::Vector3d base0 = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * robot_body_);
+  const Eigen::Vector3d base0 = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * render_robot_body);
   for (int c = 0; c < 2; ++c) {
     const int id = requireId(m, mjOBJ_CAMERA, camera_name[c], "camera");
     camera_ids_[c] = id;
@@ -94,7 +165,8 @@ World::World(const SceneConfig& config) : config_(config) {
     m->cam_pos[3 * id + 2] += z - now_R.z();
     m->cam_fovy[id] = config.camera.fovy_deg;
   }
-  mj_forward(m, data_.get());
+  mj_kinematics(m, data_.get());
+  mj_camlight(m, data_.get());
   left_camera_R_ = Eigen::Map<const Eigen::Vector3d>(data_->cam_xpos + 3 * camera_ids_[0]) - base0;
   left_camera_R_.z() += base0.z();  // height above the floor, not above the base origin
   calibration_.intrinsics =
@@ -102,7 +174,7 @@ World::World(const SceneConfig& config) : config_(config) {
   calibration_.baseline_m = config.camera.baseline_m;
 
   // Robot start pose.
-  double* q = data_->qpos + robot_qpos_;
+  double* q = physics_data_->qpos + robot_qpos_;
   q[0] = config.robot.start.x();
   q[1] = config.robot.start.y();
   const double yaw = config.robot.start.z();
@@ -111,28 +183,8 @@ World::World(const SceneConfig& config) : config_(config) {
   q[5] = 0;
   q[6] = std::sin(0.5 * yaw);
 
-  // Geom owners.
-  geom_person_.assign(m->ngeom, -1);
-  geom_owner_.assign(m->ngeom, GeomOwner::kOther);
-  const int robot_root = m->body_rootid[robot_body_];
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int body = m->geom_bodyid[g];
-    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-    if (m->body_rootid[body] == robot_root) {
-      geom_owner_[g] = GeomOwner::kRobot;
-    } else if (body == 0) {
-      const std::string n = name ? name : "";
-      geom_owner_[g] = n == "floor"     ? GeomOwner::kFloor
-                       : n == "ceiling" ? GeomOwner::kCeiling
-                                        : GeomOwner::kObstacle;
-    } else if (const char* bname = mj_id2name(m, mjOBJ_BODY, body);
-               bname && std::string(bname).rfind("person", 0) == 0) {
-      geom_person_[g] = std::atoi(bname + 6);
-      geom_owner_[g] = GeomOwner::kPerson;
-    } else if (m->body_mocapid[body] < 0 && m->body_weldid[body] == 0) {
-      geom_owner_[g] = GeomOwner::kObstacle;  // static bodies of the world (furniture)
-    }
-  }
+  classifyGeoms(m, render_robot_body, &geom_owner_, &geom_person_);
+  classifyGeoms(pm, robot_body_, &physics_geom_owner_, nullptr);
 
   // People.
   for (size_t i = 0; i < config.people.size(); ++i) {
@@ -147,7 +199,14 @@ World::World(const SceneConfig& config) : config_(config) {
       mocap.push_back(m->body_mocapid[id]);
     }
     person_mocap_.push_back(std::move(mocap));
+    const std::string proxy = fmt::format("person{}_proxy", i);
+    const int id = mj_name2id(pm, mjOBJ_BODY, proxy.c_str());
+    if (id < 0 || pm->body_mocapid[id] < 0)
+      throw std::runtime_error("physics model lacks the mocap body " + proxy);
+    proxy_mocap_.push_back(pm->body_mocapid[id]);
   }
+  states_.resize(people_.size());
+  poses_.resize(people_.size());
 
   // Lights, as authored, so events can scale them.
   light_diffuse0_.assign(m->light_diffuse, m->light_diffuse + 3 * m->nlight);
@@ -156,33 +215,55 @@ World::World(const SceneConfig& config) : config_(config) {
   std::copy_n(m->vis.headlight.diffuse, 3, headlight_diffuse0_);
   std::copy_n(m->vis.headlight.ambient, 3, headlight_ambient0_);
 
-  posePeople();
-  mj_forward(m, data_.get());
+  poseProxies();
+  mj_forward(pm, physics_data_.get());
   throwIfMujocoFailed("starting the scene");
+  syncRenderScene();
 }
 
 World::~World() = default;
 
-void World::posePeople() {
+void World::poseProxies() {
+  // A proxy needs only where the person stands: no body-part kinematics per physics step.
   for (size_t i = 0; i < people_.size(); ++i) {
-    const auto pose = posePerson(*shapes_[i], people_[i]->at(data_->time));
+    const PersonState st = people_[i]->at(physics_data_->time);
+    double* p = physics_data_->mocap_pos + 3 * proxy_mocap_[i];
+    p[0] = st.position.x();
+    p[1] = st.position.y();
+    p[2] = 0;
+  }
+}
+
+void World::syncRenderScene() {
+  const mjModel* pm = physics_model_.get();
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  d->time = physics_data_->time;
+  std::copy_n(physics_data_->qpos, pm->nq, d->qpos);
+  std::copy_n(physics_data_->qvel, pm->nv, d->qvel);
+  for (size_t i = 0; i < people_.size(); ++i) {
+    states_[i] = people_[i]->at(d->time);
+    poses_[i] = posePerson(*shapes_[i], states_[i]);
     for (int p = 0; p < kPartCount; ++p) {
       const int k = person_mocap_[i][p];
-      Eigen::Map<Eigen::Vector3d>(data_->mocap_pos + 3 * k) = pose[p].pos;
-      const auto& quat = pose[p].quat;
-      data_->mocap_quat[4 * k + 0] = quat.w();
-      data_->mocap_quat[4 * k + 1] = quat.x();
-      data_->mocap_quat[4 * k + 2] = quat.y();
-      data_->mocap_quat[4 * k + 3] = quat.z();
+      Eigen::Map<Eigen::Vector3d>(d->mocap_pos + 3 * k) = poses_[i][p].pos;
+      const auto& quat = poses_[i][p].quat;
+      d->mocap_quat[4 * k + 0] = quat.w();
+      d->mocap_quat[4 * k + 1] = quat.x();
+      d->mocap_quat[4 * k + 2] = quat.y();
+      d->mocap_quat[4 * k + 3] = quat.z();
     }
   }
+  mj_kinematics(m, d);
+  mj_camlight(m, d);
+  throwIfMujocoFailed(fmt::format("posing the scene at t = {:.3f} s", d->time));
 }
 
 int World::countRobotContacts() const {
   int n = 0;
-  for (int c = 0; c < data_->ncon; ++c) {
-    const GeomOwner a = geom_owner_[data_->contact[c].geom1];
-    const GeomOwner b = geom_owner_[data_->contact[c].geom2];
+  for (int c = 0; c < physics_data_->ncon; ++c) {
+    const GeomOwner a = physics_geom_owner_[physics_data_->contact[c].geom1];
+    const GeomOwner b = physics_geom_owner_[physics_data_->contact[c].geom2];
     const bool robot = a == GeomOwner::kRobot || b == GeomOwner::kRobot;
     const auto other = a == GeomOwner::kRobot ? b : a;
     if (robot && (other == GeomOwner::kPerson || other == GeomOwner::kObstacle)) ++n;
@@ -191,8 +272,8 @@ int World::countRobotContacts() const {
 }
 
 void World::integrateOdometry(double dt_s) {
-  const double wl = data_->qvel[wheel_qvel_[0]];
-  const double wr = data_->qvel[wheel_qvel_[1]];
+  const double wl = physics_data_->qvel[wheel_qvel_[0]];
+  const double wr = physics_data_->qvel[wheel_qvel_[1]];
   const double v = 0.5 * wheel_radius_m_ * (wl + wr);
   const double omega = wheel_radius_m_ * (wr - wl) / wheel_separation_m_;
   // Midpoint integration of the unicycle model.
@@ -202,24 +283,23 @@ void World::integrateOdometry(double dt_s) {
   odometry_.yaw_rad = std::remainder(odometry_.yaw_rad + omega * dt_s, 2 * M_PI);
   odometry_.v_mps = v;
   odometry_.omega_radps = omega;
-  odometry_.stamp_s = data_->time;
+  odometry_.stamp_s = physics_data_->time;
 }
 
 int World::advanceTo(double t_s) {
-  const double dt = model_->opt.timestep;
+  mjModel* pm = physics_model_.get();
+  mjData* pd = physics_data_.get();
+  const double dt = pm->opt.timestep;
   int worst = 0;
   // Half a step of slack so that t_s = k / rate lands on the step nearest to it.
-  while (data_->time + 0.5 * dt < t_s) {
-    mj_step(model_.get(), data_.get());
-    throwIfMujocoFailed(fmt::format("physics step at t = {:.3f} s", data_->time));
-    posePeople();
+  while (pd->time + 0.5 * dt < t_s) {
+    mj_step(pm, pd);
+    throwIfMujocoFailed(fmt::format("physics step at t = {:.3f} s", pd->time));
+    poseProxies();
     integrateOdometry(dt);
     worst = std::max(worst, countRobotContacts());
   }
-  // mj_step leaves positions from before its integration: bring them (and the mocap people and
-  // the cameras) up to the current state for rendering and labels.
-  mj_kinematics(model_.get(), data_.get());
-  mj_camlight(model_.get(), data_.get());
+  syncRenderScene();
   return worst;
 }
 
@@ -230,14 +310,15 @@ void World::setCommand(double v_mps, double omega_radps) {
   for (int w = 0; w < 2; ++w) {
     const int a = wheel_actuator_[w];
     double u = target[w];
-    if (model_->actuator_ctrllimited[a])
-      u = std::clamp(u, model_->actuator_ctrlrange[2 * a], model_->actuator_ctrlrange[2 * a + 1]);
-    data_->ctrl[a] = u;
+    if (physics_model_->actuator_ctrllimited[a])
+      u = std::clamp(u, physics_model_->actuator_ctrlrange[2 * a],
+                     physics_model_->actuator_ctrlrange[2 * a + 1]);
+    physics_data_->ctrl[a] = u;
   }
 }
 
 Pose2 World::robotPose() const {
-  const double* q = data_->qpos + robot_qpos_;
+  const double* q = physics_data_->qpos + robot_qpos_;
   const double yaw = std::atan2(2 * (q[3] * q[6] + q[4] * q[5]), 1 - 2 * (q[5] * q[5] + q[6] * q[6]));
   return {q[0], q[1], yaw};
 }
@@ -261,10 +342,10 @@ Eigen::Vector3d World::personPelvis_W(int i) const {
   return Eigen::Map<const Eigen::Vector3d>(data_->mocap_pos + 3 * k);
 }
 
-double World::personHeading(int i) const { return people_[i]->at(data_->time).heading_rad; }
+double World::personHeading(int i) const { return states_[i].heading_rad; }
 
 std::vector<Eigen::Vector3d> World::personSkeleton_W(int i) const {
-  return skeletonSamplePoints(*shapes_[i], posePerson(*shapes_[i], people_[i]->at(data_->time)));
+  return skeletonSamplePoints(*shapes_[i], poses_[i]);
 }
 
 Eigen::Isometry3d World::cameraPose_W(int which) const {

@@ -1,6 +1,12 @@
 #pragma once
 // The simulated scene: the MJCF composed from models/ and a SceneConfig, physics at 500 Hz,
 // the differential-drive robot and the scripted people.
+//
+// Two compiled models. MuJoCo's collision pass costs per mocap body and geom even when they can
+// touch nothing (mocap bodies all belong to the world's static tree), so stepping a scene with
+// every body part of every person costs several times a bare world. Physics therefore steps a
+// small model (world, robot, one capsule per person); the full scene is only posed, once per
+// camera tick, for rendering and labels.
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -9,14 +15,12 @@
 #include <vector>
 
 #include "sim/mujoco_util.h"
+#include "sim/person_model.h"
 #include "sim/scene_config.h"
 #include "tracking/camera_model.h"
 #include "tracking/types.h"
 
 namespace followsim {
-
-class PersonScript;
-struct PersonShape;
 
 // Folder holding robot.xml, person.xml and worlds/: $FOLLOWSIM_MODELS_DIR, else the source tree's.
 std::filesystem::path modelsDir();
@@ -24,6 +28,12 @@ std::filesystem::path modelsDir();
 // The MJCF text of a whole scene: the world file (which includes the robot) plus one mocap body
 // per body part of every person. Throws std::runtime_error naming the world file if it is missing.
 std::string composeSceneXml(const SceneConfig& config);
+
+// The MJCF text of the physics model: the world file (with the robot) plus one mocap body
+// "personI_proxy" per person with a capsule from the floor to the shoulders (0.818 of the height),
+// radius 0.25 m scaled by height / 1.75 m, contype 0 / conaffinity 2 (touches the robot only),
+// geom group 5 (never drawn). Throws like composeSceneXml.
+std::string composePhysicsXml(const SceneConfig& config);
 
 // Planar pose in the world frame.
 struct Pose2 {
@@ -44,11 +54,12 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // Advances physics to time t_s (whole 2 ms steps), posing people each step and driving the
-  // wheels towards the last command. Returns the largest number of robot contacts with people or
+  // Advances physics to time t_s (whole 2 ms steps), moving the people's proxies each step and
+  // driving the wheels towards the last command, then poses the render scene (robot and every
+  // body part) at the new state. Returns the largest number of robot contacts with people or
   // obstacles seen in any of those steps.
   int advanceTo(double t_s);
-  double time() const { return data_->time; }
+  double time() const { return physics_data_->time; }
 
   // Body-frame velocity command; converted to wheel speeds, limited to the wheel motors' range.
   void setCommand(double v_mps, double omega_radps);
@@ -66,7 +77,7 @@ class World {
   double personHeading(int i) const;
   // Points along the centre lines of person i's body parts, world frame, as posed now.
   std::vector<Eigen::Vector3d> personSkeleton_W(int i) const;
-  // Person index owning a geom, or -1.
+  // Person index owning a geom of the render model, or -1.
   int personOfGeom(int geom_id) const { return geom_person_[geom_id]; }
   GeomOwner ownerOfGeom(int geom_id) const { return geom_owner_[geom_id]; }
 
@@ -78,24 +89,37 @@ class World {
   const StereoCalibration& calibration() const { return calibration_; }
   const SceneConfig& config() const { return config_; }
 
+  // The render model: the full scene as of the last advanceTo (positions, mocap people, cameras;
+  // qpos and qvel copied from physics). Edit it (lights, colours, offscreen size) before a render;
+  // it is never stepped.
   const mjModel* model() const { return model_.get(); }
   mjModel* mutableModel() { return model_.get(); }
   const mjData* data() const { return data_.get(); }
+  // The physics model (world, robot, people's proxies) that advanceTo steps.
+  const mjModel* physicsModel() const { return physics_model_.get(); }
+  const mjData* physicsData() const { return physics_data_.get(); }
 
  private:
-  void posePeople();
+  void poseProxies();
+  void syncRenderScene();
   int countRobotContacts() const;
   void integrateOdometry(double dt_s);
 
   SceneConfig config_;
-  MjModelPtr model_;
+  MjModelPtr physics_model_;
+  MjDataPtr physics_data_;
+  MjModelPtr model_;  // render model
   MjDataPtr data_;
   StereoCalibration calibration_;
   std::vector<std::unique_ptr<PersonScript>> people_;
   std::vector<std::unique_ptr<PersonShape>> shapes_;
-  std::vector<std::vector<int>> person_mocap_;  // per person, per body part: mocap index
-  std::vector<int> geom_person_;
-  std::vector<GeomOwner> geom_owner_;
+  std::vector<std::vector<int>> person_mocap_;  // render model: per person, per body part: mocap index
+  std::vector<int> proxy_mocap_;                // physics model: per person
+  std::vector<PersonState> states_;             // per person, at the last render sync
+  std::vector<PersonPose> poses_;
+  std::vector<int> geom_person_;                // render model
+  std::vector<GeomOwner> geom_owner_;           // render model
+  std::vector<GeomOwner> physics_geom_owner_;
   int camera_ids_[2] = {-1, -1};
   Eigen::Vector3d left_camera_R_{0, 0, 0};
   int robot_body_ = -1;

@@ -1,4 +1,5 @@
 file(GLOB FOLLOWSIM_TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(followsim ${FOLLOWSIM_TOOLS_SOURCES})
 target_link_libraries(followsim PRIVATE followsim::scenarios CLI11::CLI11 fmt::fmt)
+target_compile_definitions(followsim PRIVATE FOLLOWSIM_VERSION="${PROJECT_VERSION}")
 followsim_warnings(followsim)

@@ -14,6 +14,10 @@ void registerRun(CLI::App& app);
 void registerSnapshot(CLI::App& app);
 void registerBench(CLI::App& app);
 void registerTrack(CLI::App& app);
+void registerDataset(CLI::App& app);
+void registerEval(CLI::App& app);
+void registerRegress(CLI::App& app);  // followsim regress: a scenario suite, N processes at a time
+void registerMerge(CLI::App& app);    // followsim merge: combines the outputs of regress shards
 
 // Exit code set by the subcommand that ran.
 int lastExitCode();

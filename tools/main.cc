@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
   followsim::tools::registerSnapshot(app);
   followsim::tools::registerBench(app);
   followsim::tools::registerTrack(app);
+  followsim::tools::registerDataset(app);
+  followsim::tools::registerEval(app);
+  followsim::tools::registerRegress(app);
+  followsim::tools::registerMerge(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,78 @@
+#pragma once
+// File formats of `followsim dataset` beside our own labels, and the atomic writes every dataset
+// file goes through.
+//
+// Box coordinates everywhere in a dataset are 0-based pixels: (x, y) is the left/top edge of the
+// box's first column/row, so a box from a mask spans columns x .. x + w - 1. The standard files
+// (MOTChallenge, OTB) use these same numbers unchanged, so every file of a sequence agrees.
+// Frame numbers in file names and in MOT/OTB files start at 1 (MOTChallenge and OTB convention).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tracking/camera_model.h"
+
+namespace followsim {
+
+// Writes `bytes` to `file` atomically: into a temporary file in the same folder (name starting
+// with '.', ending in kTempSuffix), then renamed over `file`, so a killed process leaves either
+// the old file, the new one, or a stray temporary, never a half-written `file`.
+// Throws OutputError (scenarios/recorders.h) naming `file` and the system's reason (e.g. "No
+// space left on device"); the temporary is removed and earlier files are kept.
+void writeFileAtomic(const std::filesystem::path& file, std::string_view bytes);
+// Encodes `image` by `file`'s extension (cv::imencode) and writes it with writeFileAtomic.
+void writeImageAtomic(const std::filesystem::path& file, const cv::Mat& image);
+inline constexpr const char* kTempSuffix = ".partial";
+// Removes the temporaries writeFileAtomic leaves when killed, in `dir` (not recursive).
+void removeStrayTemporaries(const std::filesystem::path& dir);
+
+// ROS camera_info YAML (camera_calibration_parsers): plumb_bob with zero distortion, identity
+// rectification, P = [fx 0 cx Tx; 0 fy cy 0; 0 0 1 0] with Tx = 0 for the left camera and
+// -fx * baseline for the right one (the ROS stereo convention).
+std::string cameraInfoYaml(const StereoCalibration& calibration, bool right_camera,
+                           const std::string& camera_name);
+
+// One row of MOTChallenge gt/gt.txt: frame,id,bb_left,bb_top,bb_width,bb_height,conf,class,visibility.
+struct MotRow {
+  int frame = 0;  // 1-based
+  int id = 0;     // track id > 0 (our mask id: person index + 1)
+  cv::Rect2d box; // full (amodal) box, pixels
+  int conf = 1;   // 1: the row is considered (0: ignored) in MOT's evaluation
+  int cls = 1;    // 1: pedestrian
+  double visibility = 0;  // 0..1
+};
+// gt.txt text: one row per line, boxes with 2 decimals, visibility with 4.
+std::string motText(const std::vector<MotRow>& rows);
+// Reads a gt.txt (or any MOT file with at least the first 6 columns; conf, class and visibility
+// default to 1, 1, 1). Throws std::runtime_error naming the file and line of a malformed row.
+std::vector<MotRow> readMot(const std::filesystem::path& file);
+
+// MOTChallenge seqinfo.ini.
+struct SeqInfo {
+  std::string name;
+  std::string im_dir = "left";
+  double frame_rate = 15;
+  int seq_length = 0;
+  int im_width = 0, im_height = 0;
+  std::string im_ext = ".png";
+};
+std::string seqinfoText(const SeqInfo& info);
+
+// OTB groundtruth_rect.txt: "x,y,w,h" per frame; a frame without a box (target not visible)
+// is written as 0,0,0,0 and read back as nullopt (as is any line with w <= 0 or h <= 0, or NaN).
+std::string otbText(const std::vector<std::optional<cv::Rect2d>>& boxes);
+// Reads OTB-style boxes, one line per frame, separated by commas, tabs or spaces. Throws
+// std::runtime_error naming the file and line of a malformed line.
+std::vector<std::optional<cv::Rect2d>> readOtb(const std::filesystem::path& file);
+
+// A tracker's boxes per frame from either an OTB x,y,w,h file or the CSV `followsim track` writes
+// (header "frame,file,seen,state,confidence,x,y,w,h,..."; rows with seen = 0 have no box; the
+// frame column, 0-based, places each row). Throws std::runtime_error naming the file and line.
+std::vector<std::optional<cv::Rect2d>> readPredictions(const std::filesystem::path& file);
+
+}  // namespace followsim

@@ -1,0 +1,342 @@
+#include "scenarios/dataset_recorder.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "scenarios/metrics.h"
+#include "scenarios/recorders.h"
+#include "sim/world.h"
+
+namespace followsim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kImageFolders[] = {"left", "right", "depth", "disparity", "mask", "mask_right"};
+
+// Unit directions on a latitude-longitude grid: 12 longitudes x 5 inner latitudes + 2 poles.
+// The largest gap leaves a sampled sphere's outline at least cos(15 deg) = 97% of its radius.
+const std::vector<Eigen::Vector3d>& sphereDirections() {
+  static const std::vector<Eigen::Vector3d> dirs = [] {
+    std::vector<Eigen::Vector3d> d{{0, 0, 1}, {0, 0, -1}};
+    for (int lat = 1; lat <= 5; ++lat) {
+      const double theta = M_PI * lat / 6.0;
+      for (int lon = 0; lon < 12; ++lon) {
+        const double phi = 2 * M_PI * lon / 12.0;
+        d.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      }
+    }
+    return d;
+  }();
+  return dirs;
+}
+
+// Points on a geom's surface in its own frame.
+void geomSurface(int type, const double* size, std::vector<Eigen::Vector3d>& out) {
+  const auto& dirs = sphereDirections();
+  switch (type) {
+    case mjGEOM_SPHERE:
+      for (const auto& u : dirs) out.push_back(size[0] * u);
+      break;
+    case mjGEOM_ELLIPSOID:
+      for (const auto& u : dirs) out.push_back(u.cwiseProduct(Eigen::Vector3d(size[0], size[1], size[2])));
+      break;
+    case mjGEOM_CAPSULE:
+      for (const auto& u : dirs) out.push_back(size[0] * u + Eigen::Vector3d(0, 0, u.z() >= 0 ? size[1] : -size[1]));
+      break;
+    case mjGEOM_CYLINDER:
+      for (int k = 0; k < 24; ++k) {
+        const double phi = 2 * M_PI * k / 24.0;
+        for (double z : {-size[1], size[1]})
+          out.emplace_back(size[0] * std::cos(phi), size[0] * std::sin(phi), z);
+      }
+      break;
+    default:  // boxes, and the bounding box of anything else
+      for (int k = 0; k < 8; ++k)
+        out.emplace_back(k & 1 ? size[0] : -size[0], k & 2 ? size[1] : -size[1], k & 4 ? size[2] : -size[2]);
+      break;
+  }
+}
+
+nlohmann::json boxJson(const cv::Rect2d& b) { return {b.x, b.y, b.width, b.height}; }
+nlohmann::json boxJson(const std::optional<cv::Rect2d>& b) { return b ? boxJson(*b) : nlohmann::json(nullptr); }
+nlohmann::json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+std::optional<cv::Rect2d> amodalBox(const World& world, int person, int which) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const Eigen::Isometry3d X_CW = world.cameraPose_W(which).inverse();
+  const CameraIntrinsics& k = world.calibration().intrinsics;
+  std::vector<Eigen::Vector3d> local;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (world.personOfGeom(g) != person) continue;
+    local.clear();
+    geomSurface(m->geom_type[g], m->geom_size + 3 * g, local);
+    const Eigen::Map<const Eigen::Vector3d> p_WG(d->geom_xpos + 3 * g);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WG(d->geom_xmat + 9 * g);
+    for (const auto& p_G : local) {
+      const Eigen::Vector3d p_C = X_CW * (p_WG + R_WG * p_G);
+      if (p_C.z() <= 0.05) continue;
+      const Eigen::Vector2d uv = k.project(p_C);
+      x0 = std::min(x0, uv.x());
+      x1 = std::max(x1, uv.x());
+      y0 = std::min(y0, uv.y());
+      y1 = std::max(y1, uv.y());
+    }
+  }
+  if (!(x1 >= x0)) return std::nullopt;
+  // project() gives pixel centres; a box in our convention spans whole pixels, so it starts half
+  // a pixel before the leftmost centre and ends half a pixel after the rightmost.
+  return cv::Rect2d(x0 + 0.5, y0 + 0.5, x1 - x0, y1 - y0);
+}
+
+// A bounded queue of frame jobs and the threads that run them. The first error a job throws is
+// kept and raised in the recorder's thread; jobs after it still run (they may succeed: a
+// full disk can free up, and what was written is kept either way).
+struct DatasetRecorder::Writers {
+  explicit Writers(int threads) : capacity(static_cast<std::size_t>(2 * threads)) {
+    for (int i = 0; i < threads; ++i) pool.emplace_back([this] { work(); });
+  }
+  ~Writers() {
+    {
+      std::lock_guard lock(mutex);
+      stopping = true;
+    }
+    wake.notify_all();
+    for (auto& t : pool) t.join();
+  }
+
+  void push(std::function<void()> job) {
+    std::unique_lock lock(mutex);
+    room.wait(lock, [&] { return jobs.size() < capacity; });
+    jobs.push_back(std::move(job));
+    lock.unlock();
+    wake.notify_one();
+  }
+  // Waits until every queued job has run.
+  void drain() {
+    std::unique_lock lock(mutex);
+    idle.wait(lock, [&] { return jobs.empty() && running == 0; });
+  }
+  void raiseError() {
+    std::lock_guard lock(mutex);
+    if (error) std::rethrow_exception(std::exchange(error, nullptr));
+  }
+
+  void work() {
+    std::unique_lock lock(mutex);
+    for (;;) {
+      wake.wait(lock, [&] { return stopping || !jobs.empty(); });
+      if (jobs.empty()) return;
+      std::function<void()> job = std::move(jobs.front());
+      jobs.pop_front();
+      ++running;
+      room.notify_one();
+      lock.unlock();
+      std::exception_ptr failed;
+      try {
+        job();
+      } catch (...) {
+        failed = std::current_exception();
+      }
+      lock.lock();
+      if (failed && !error) error = failed;
+      --running;
+      if (jobs.empty() && running == 0) idle.notify_all();
+    }
+  }
+
+  std::size_t capacity;
+  std::mutex mutex;
+  std::condition_variable wake, room, idle;
+  std::deque<std::function<void()>> jobs;
+  int running = 0;
+  bool stopping = false;
+  std::exception_ptr error;
+  std::vector<std::thread> pool;
+};
+
+DatasetRecorder::DatasetRecorder(const fs::path& dir, const DatasetOptions& options)
+    : dir_(dir), options_(options) {
+  if (options_.every < 1) throw std::invalid_argument(fmt::format("--every {} must be at least 1", options_.every));
+  if (options_.writer_threads > 0) writers_ = std::make_unique<Writers>(options_.writer_threads);
+}
+
+DatasetRecorder::~DatasetRecorder() = default;
+
+void DatasetRecorder::onStart(const ScenarioSpec& spec, const World& world) {
+  prepareOutputDir(dir_);
+  for (const char* sub : kImageFolders) prepareOutputDir(dir_ / sub);
+  prepareOutputDir(dir_ / "labels");
+  prepareOutputDir(dir_ / "gt");
+  for (const char* sub : kImageFolders) removeStrayTemporaries(dir_ / sub);
+  removeStrayTemporaries(dir_ / "labels");
+  removeStrayTemporaries(dir_);
+
+  calibration_ = world.calibration();
+  name_ = spec.name;
+  rate_hz_ = spec.scene.camera.rate_hz;
+  calibration_.save(dir_ / ".calibration.yaml.partial.yaml");
+  std::error_code ec;
+  fs::rename(dir_ / ".calibration.yaml.partial.yaml", dir_ / "calibration.yaml", ec);
+  if (ec) throw OutputError(fmt::format("cannot write {}: {}", (dir_ / "calibration.yaml").string(), ec.message()));
+  writeFileAtomic(dir_ / "camera_info_left.yaml", cameraInfoYaml(calibration_, false, "left"));
+  writeFileAtomic(dir_ / "camera_info_right.yaml", cameraInfoYaml(calibration_, true, "right"));
+
+  manifest_ = {{"scenario", spec.name},
+               {"scenario_file", spec.file.string()},
+               {"description", spec.description},
+               {"seed", spec.scene.seed},
+               {"software", "followsim"},
+               {"software_version", options_.software_version},
+               {"tracker", options_.tracker.empty() ? spec.tracker.type : options_.tracker},
+               {"every", options_.every},
+               {"camera_rate_hz", rate_hz_},
+               {"frame_rate_hz", rate_hz_ / options_.every},
+               {"duration_s", spec.duration_s},
+               {"image_width", calibration_.intrinsics.width},
+               {"image_height", calibration_.intrinsics.height},
+               {"people", spec.scene.people.size()},
+               {"first_frame_number", 1},
+               {"frame_to_tick", "tick = (frame - 1) * every"}};
+  writeManifest(false);
+}
+
+std::vector<fs::path> DatasetRecorder::frameFiles(int frame) const {
+  const std::string stem = fmt::format("{:06d}", frame);
+  std::vector<fs::path> files;
+  for (const char* sub : kImageFolders) files.push_back(dir_ / sub / (stem + ".png"));
+  files.push_back(dir_ / "labels" / (stem + ".json"));
+  return files;
+}
+
+void DatasetRecorder::onTick(const TickView& view) {
+  const TickRecord& r = view.record;
+  if (r.index % options_.every != 0) return;
+  const int frame = static_cast<int>(r.index / options_.every) + 1;
+  const CameraIntrinsics& k = calibration_.intrinsics;
+
+  // Labels are computed for every frame (the MOT and OTB files need them all), written only when
+  // the frame is not resumed.
+  nlohmann::json labels{{"frame", frame}, {"tick", r.index}, {"time_s", r.t_s},
+                        {"robot_world", {{"x_m", r.robot_W.x()}, {"y_m", r.robot_W.y()}, {"yaw_rad", r.robot_W.z()}}},
+                        {"mask_ids", "mask value = mask_id = index in people + 1; 0 = background"}};
+  labels["people"] = nlohmann::json::array();
+  const Eigen::Matrix3d R_CW = view.world.cameraPose_W(0).rotation().transpose();
+  for (std::size_t i = 0; i < r.people.size(); ++i) {
+    const PersonTruth& p = r.people[i];
+    const auto amodal_left = amodalBox(view.world, static_cast<int>(i), 0);
+    const auto amodal_right = amodalBox(view.world, static_cast<int>(i), 1);
+    const cv::Rect2d image(0, 0, k.width, k.height);
+    const bool truncated = amodal_left && (*amodal_left & image).area() < amodal_left->area() - 1e-9;
+    const Eigen::Vector3d forward_C = R_CW * Eigen::Vector3d(std::cos(p.heading_rad), std::sin(p.heading_rad), 0);
+    labels["people"].push_back({{"id", p.id},
+                                {"mask_id", i + 1},
+                                {"target", p.target},
+                                {"visible_fraction", p.visible_fraction},
+                                {"occluded", p.visible_fraction < kOccludedBelow},
+                                {"truncated", truncated},
+                                {"visible_pixels_left", p.pixels_left},
+                                {"box_left", p.in_left ? boxJson(p.box_left) : nlohmann::json(nullptr)},
+                                {"box_right", p.in_right ? boxJson(p.box_right) : nlohmann::json(nullptr)},
+                                {"amodal_box_left", boxJson(amodal_left)},
+                                {"amodal_box_right", boxJson(amodal_right)},
+                                {"pelvis_camera_m", vec3(p.p_C_pelvis)},
+                                {"heading_camera_rad", std::atan2(forward_C.x(), forward_C.z())},
+                                {"pelvis_world_m", vec3(p.p_W_pelvis)},
+                                {"heading_world_rad", p.heading_rad}});
+    if (amodal_left && (*amodal_left & image).area() > 0)
+      mot_.push_back({frame, static_cast<int>(i) + 1, *amodal_left, 1, 1, p.visible_fraction});
+    if (p.target)
+      otb_.push_back(p.in_left && p.visible_fraction >= kVisibleFraction ? std::optional(p.box_left)
+                                                                         : std::nullopt);
+  }
+  if (r.target < 0) otb_.push_back(std::nullopt);
+
+  const auto files = frameFiles(frame);
+  if (options_.resume) {
+    std::error_code ec;
+    if (std::all_of(files.begin(), files.end(), [&](const fs::path& f) { return fs::is_regular_file(f, ec); })) {
+      ++skipped_;
+      return;
+    }
+  }
+
+  if (writers_) writers_->raiseError();
+  // Depth in mm and KITTI disparity (fx * B / Z * 256) from the same float depth. The images are
+  // the job's own: the view's are valid during this call only.
+  const cv::Mat& depth = view.depth_left;
+  cv::Mat depth_mm, disparity(depth.size(), CV_16U);
+  depth.convertTo(depth_mm, CV_16U, 1000.0);
+  const double scale = 256.0 * k.fx * calibration_.baseline_m;
+  for (int y = 0; y < depth.rows; ++y) {
+    const float* z = depth.ptr<float>(y);
+    auto* out = disparity.ptr<unsigned short>(y);
+    for (int x = 0; x < depth.cols; ++x)
+      out[x] = z[x] > 0 ? cv::saturate_cast<unsigned short>(scale / z[x]) : 0;
+  }
+  const bool async = writers_ != nullptr;
+  auto own = [async](const cv::Mat& m) { return async ? m.clone() : m; };
+  auto job = [files, left = own(view.frame.left), right = own(view.frame.right), depth_mm, disparity,
+              mask_left = own(view.mask_left), mask_right = own(view.mask_right),
+              text = labels.dump(1) + "\n"] {
+    writeImageAtomic(files[0], left);
+    writeImageAtomic(files[1], right);
+    writeImageAtomic(files[2], depth_mm);
+    writeImageAtomic(files[3], disparity);
+    writeImageAtomic(files[4], mask_left);
+    writeImageAtomic(files[5], mask_right);
+    // Labels last: a frame whose labels exist had all its images written.
+    writeFileAtomic(files[6], text);
+  };
+  if (async)
+    writers_->push(std::move(job));
+  else
+    job();
+  ++written_;
+}
+
+void DatasetRecorder::finish() {
+  if (writers_) {
+    writers_->drain();
+    writers_->raiseError();
+  }
+  writeFileAtomic(dir_ / "gt" / "gt.txt", motText(mot_));
+  SeqInfo info;
+  info.name = name_;
+  info.frame_rate = rate_hz_ / options_.every;
+  info.seq_length = frames();
+  info.im_width = calibration_.intrinsics.width;
+  info.im_height = calibration_.intrinsics.height;
+  writeFileAtomic(dir_ / "seqinfo.ini", seqinfoText(info));
+  writeFileAtomic(dir_ / "groundtruth_rect.txt", otbText(otb_));
+  std::string absent;
+  for (const auto& b : otb_) absent += b ? "0\n" : "1\n";
+  writeFileAtomic(dir_ / "absent.txt", absent);
+  writeManifest(true);
+}
+
+void DatasetRecorder::writeManifest(bool complete) const {
+  nlohmann::json m = manifest_;
+  m["complete"] = complete;
+  m["frames"] = complete ? nlohmann::json(frames()) : nlohmann::json(nullptr);
+  writeFileAtomic(dir_ / "manifest.json", m.dump(2) + "\n");
+}
+
+}  // namespace followsim

@@ -1,0 +1,173 @@
+// followsim dataset and followsim eval as a user meets them: folders, shards, exit codes, scores.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result runFollowsim(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("followsim_dataset_cmd_" + std::to_string(::getpid()) + ".log");
+  const std::string cmd = std::string(FOLLOWSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1 < /dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.output = ss.str();
+  fs::remove(log);
+  return r;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::string scenarioText(const std::string& name) {
+  return "name: " + name + R"(
+seed: 2
+duration: 2
+world: hall
+camera: {width: 320, height: 240, rate_hz: 10}
+tracker: {type: oracle}
+people:
+  - id: target
+    target: true
+    start: [3, 0]
+    path:
+      - {to: [4.5, 0.5], speed: 0.9}
+)";
+}
+
+class DatasetCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("followsim_dataset_cmd_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path scenario(const std::string& name) {
+    const fs::path p = dir_ / (name + ".yaml");
+    std::ofstream(p) << scenarioText(name);
+    return p;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(DatasetCommand, WritesOneSequencePerScenarioEveryKthTick) {
+  const Result r = runFollowsim("dataset " + scenario("seq_a").string() + " " + scenario("seq_b").string() +
+                                " --every 2 --out " + (dir_ / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"seq_a", "seq_b"}) {
+    const fs::path seq = dir_ / "out" / name;
+    const auto manifest = readJson(seq / "manifest.json");
+    EXPECT_EQ(manifest["frames"], 11) << name;  // ticks 0, 2, ..., 20 of 0 .. 2 s at 10 Hz
+    EXPECT_EQ(manifest["every"], 2);
+    EXPECT_EQ(manifest["complete"], true);
+    EXPECT_FALSE(manifest["software_version"].get<std::string>().empty());
+    EXPECT_TRUE(fs::exists(seq / "left" / "000011.png"));
+    EXPECT_FALSE(fs::exists(seq / "left" / "000012.png"));
+    const auto labels = readJson(seq / "labels" / "000002.json");
+    EXPECT_EQ(labels["tick"], 2);
+    for (const char* f : {"calibration.yaml", "camera_info_left.yaml", "camera_info_right.yaml", "gt/gt.txt",
+                          "seqinfo.ini", "groundtruth_rect.txt"})
+      EXPECT_TRUE(fs::is_regular_file(seq / f)) << name << "/" << f;
+  }
+  EXPECT_NE(r.output.find("seq_b: 11 frames"), std::string::npos) << r.output;
+}
+
+TEST_F(DatasetCommand, ShardTakesEveryNthScenarioFromI) {
+  std::string list;
+  for (const char* n : {"s0", "s1", "s2"}) list += scenario(n).string() + " ";
+  const Result r = runFollowsim("dataset " + list + "--shard 1/2 --out " + (dir_ / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "s1" / "manifest.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "s0"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "s2"));
+  const Result bad = runFollowsim("dataset " + list + "--shard 2/2 --out " + (dir_ / "out").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--shard"), std::string::npos) << bad.output;
+}
+
+TEST_F(DatasetCommand, UnwritableOutputFailsWithExitTwoNamingTheFolder) {
+  // A file where a folder should be: fails for every user, root included.
+  std::ofstream(dir_ / "file_in_the_way") << "x";
+  const fs::path out = dir_ / "file_in_the_way" / "data";
+  const Result r = runFollowsim("dataset " + scenario("seq").string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+}
+
+TEST_F(DatasetCommand, EvalOfTheGroundTruthAgainstItselfIsPerfect) {
+  ASSERT_EQ(runFollowsim("dataset " + scenario("seq").string() + " --out " + (dir_ / "out").string()).exit_code, 0);
+  const fs::path seq = dir_ / "out" / "seq";
+  const Result r = runFollowsim("eval --dataset " + (dir_ / "out").string() + " --pred " +
+                                (seq / "groundtruth_rect.txt").string() + " --out " + (dir_ / "eval").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = readJson(dir_ / "eval" / "eval.json");
+  EXPECT_EQ(j["frames"], 21);
+  EXPECT_GT(j["scored_frames"].get<int>(), 15);
+  EXPECT_DOUBLE_EQ(j["precision_20px"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["precision_50px"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["success_50"].get<double>(), 1.0);
+  EXPECT_NEAR(j["auc"].get<double>(), 20.0 / 21.0, 1e-9);  // IoU 1 is not > 1
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "eval" / "precision.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "eval" / "success.png"));
+  EXPECT_NE(r.output.find("precision at 20 px 1.000"), std::string::npos) << r.output;
+}
+
+TEST_F(DatasetCommand, EvalReadsTrackCsvAndCountsMissedFramesAsWrong) {
+  ASSERT_EQ(runFollowsim("dataset " + scenario("seq").string() + " --out " + (dir_ / "out").string()).exit_code, 0);
+  const fs::path seq = dir_ / "out" / "seq";
+  // The ground truth as `followsim track` would write it, with every other box missing.
+  std::ifstream gt(seq / "groundtruth_rect.txt");
+  std::ofstream csv(dir_ / "track.csv");
+  csv << "frame,file,seen,state,confidence,x,y,w,h,range_m,px,py,pz\n";
+  std::string line;
+  int frame = 0, boxes = 0, kept = 0;
+  while (std::getline(gt, line)) {
+    const bool has_box = line != "0,0,0,0";
+    const bool keep = has_box && (boxes++ % 2 == 0);
+    kept += keep;
+    csv << frame << "," << frame + 1 << ".png," << (keep ? "1,tracking,1.0," + line + ",,,,\n" : "0,lost,0,,,,,,,,\n");
+    ++frame;
+  }
+  csv.close();
+  const Result r = runFollowsim("eval --dataset " + seq.string() + " --pred " + (dir_ / "track.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = readJson(dir_ / "track_eval" / "eval.json");
+  EXPECT_NEAR(j["precision_20px"].get<double>(), static_cast<double>(kept) / boxes, 1e-9);
+  EXPECT_NEAR(j["success_50"].get<double>(), static_cast<double>(kept) / boxes, 1e-9);
+}
+
+TEST_F(DatasetCommand, EvalWithTooFewPredictionsFailsNamingBothFiles) {
+  ASSERT_EQ(runFollowsim("dataset " + scenario("seq").string() + " --out " + (dir_ / "out").string()).exit_code, 0);
+  std::ofstream(dir_ / "short.txt") << "1,2,3,4\n";
+  const Result r = runFollowsim("eval --dataset " + (dir_ / "out" / "seq").string() + " --pred " +
+                                (dir_ / "short.txt").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("short.txt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("groundtruth_rect.txt"), std::string::npos) << r.output;
+}
+
+}  // namespace

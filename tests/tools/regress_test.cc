@@ -1,0 +1,237 @@
+// `followsim regress` and `followsim merge` as a user meets them: exit status, summary.json,
+// JUnit XML, the HTML report, crashes and timeouts, and shards merged back into one summary.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result runFollowsim(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("followsim_regress_test_" + std::to_string(::getpid()) + ".log");
+  const std::string cmd = std::string(FOLLOWSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1 < /dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.output = ss.str();
+  fs::remove(log);
+  return r;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  EXPECT_TRUE(in) << p;
+  json j;
+  if (in) in >> j;
+  return j;
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + what.size())) ++n;
+  return n;
+}
+
+// The deterministic part of a summary: per run its name, file, status and metrics; the totals.
+json deterministic(const json& summary) {
+  json runs = json::array();
+  for (const json& r : summary.at("runs"))
+    runs.push_back({{"name", r.at("name")},
+                    {"scenario_file", r.at("scenario_file")},
+                    {"status", r.at("status")},
+                    {"metrics", r.at("metrics")},
+                    {"expectations", r.at("expectations")}});
+  return {{"runs", runs}, {"totals", summary.at("totals")}, {"passed", summary.at("passed")},
+          {"total_runs", summary.at("total_runs")}};
+}
+
+// A short oracle scenario at 320x240, 10 Hz; `expect` goes under expect:.
+std::string scenario(const std::string& name, const std::string& expect, double duration_s = 3) {
+  return "name: " + name + "\nseed: 3\nduration: " + std::to_string(duration_s) +
+         "\nworld: hall\ncamera: {width: 320, height: 240, rate_hz: 10}\n"
+         "tracker: {type: oracle, oracle: {box_noise_px: 3, dropout_prob: 0.05, dropout_frames: 3}}\n"
+         "people:\n  - id: target\n    target: true\n    start: [2.5, 0]\n    path:\n"
+         "      - {to: [8, 0], speed: 1.0}\nexpect:\n  " + expect + "\n";
+}
+
+const std::string kPass = "safety: {collisions_max: 0}";
+const std::string kFail = "safety: {min_person_distance_min: 50}";
+
+class Regress : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("followsim_regress_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "suite");
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / "suite" / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  std::string suite() const { return (dir_ / "suite").string(); }
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+TEST_F(Regress, PassingAndFailingScenarioGiveExitOneSummaryJunitAndReport) {
+  write("a_pass.yaml", scenario("a_pass", kPass));
+  write("b_fail.yaml", scenario("b_fail", kFail));
+  const fs::path junit = dir_ / "junit.xml";
+  const Result r = runFollowsim("regress " + suite() + " -j 2 --out " + out("o") + " --junit " + junit.string());
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  // The table names both, and the failed expectation with its value and bound.
+  EXPECT_NE(r.output.find("a_pass"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FAIL safety.min_person_distance_min"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bound >= 50"), std::string::npos) << r.output;
+
+  const json s = readJson(dir_ / "o" / "summary.json");
+  ASSERT_EQ(s.at("runs").size(), 2u) << s.dump(2);
+  EXPECT_EQ(s["runs"][0]["name"], "a_pass");
+  EXPECT_EQ(s["runs"][0]["status"], "passed");
+  EXPECT_EQ(s["runs"][1]["name"], "b_fail");
+  EXPECT_EQ(s["runs"][1]["status"], "failed");
+  EXPECT_FALSE(s["passed"].get<bool>());
+  EXPECT_TRUE(s["runs"][0]["metrics"]["following"].contains("mean_distance_m"));
+  for (const char* f : {"metrics.json", "timeline.csv", "log.txt", "precision.png"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "o" / "a_pass" / f)) << f;
+    EXPECT_TRUE(fs::exists(dir_ / "o" / "b_fail" / f)) << f;
+  }
+
+  const std::string xml = readFile(junit);
+  EXPECT_EQ(count(xml, "<testcase "), 2u) << xml;
+  EXPECT_EQ(count(xml, "<failure "), 1u) << xml;
+  EXPECT_EQ(count(xml, "<error "), 0u) << xml;
+  EXPECT_NE(xml.find("tests=\"2\" failures=\"1\" errors=\"0\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("safety.min_person_distance_min"), std::string::npos) << xml;
+
+  const std::string report = readFile(dir_ / "o" / "report.html");
+  EXPECT_EQ(count(report, "<section id="), 2u);
+  EXPECT_GE(count(report, "<svg"), 4u) << "a distance plot and a map per run";
+  EXPECT_GE(count(report, "data:image/png;base64,"), 4u) << "precision and success curves per run";
+  EXPECT_EQ(report.find("http://"), report.find("http://www.w3.org/2000/svg"))
+      << "the report must not load anything from the network";
+  EXPECT_EQ(report.find("https://"), std::string::npos);
+}
+
+TEST_F(Regress, MalformedScenarioIsAnErrorAndTheOtherStillCompletes) {
+  write("good.yaml", scenario("good", kPass));
+  write("nested/broken.yaml", "name: broken\nduration: 5\npeople: [\n  {id: a,\n");
+  const fs::path junit = dir_ / "junit.xml";
+  const Result r = runFollowsim("regress " + suite() + " -j 2 --out " + out("o") + " --junit " + junit.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("broken.yaml:"), std::string::npos) << "the table shows the log's tail\n" << r.output;
+
+  const json s = readJson(dir_ / "o" / "summary.json");
+  ASSERT_EQ(s.at("runs").size(), 2u) << s.dump(2);
+  EXPECT_EQ(s["runs"][0]["name"], "good");
+  EXPECT_EQ(s["runs"][0]["status"], "passed");
+  EXPECT_EQ(s["runs"][1]["name"], "broken");
+  EXPECT_EQ(s["runs"][1]["status"], "error");
+  EXPECT_EQ(s["runs"][1]["exit_code"], 2);
+  EXPECT_TRUE(fs::exists(dir_ / "o" / "good" / "metrics.json"));
+  EXPECT_NE(readFile(dir_ / "o" / "broken" / "log.txt").find("broken.yaml:"), std::string::npos);
+
+  const std::string xml = readFile(junit);
+  EXPECT_EQ(count(xml, "<testcase "), 2u) << xml;
+  EXPECT_EQ(count(xml, "<error "), 1u) << xml;
+  EXPECT_EQ(count(xml, "<failure "), 0u) << xml;
+}
+
+TEST_F(Regress, ShardsMergedGiveTheSameSummaryAsOneRun) {
+  write("s1.yaml", scenario("s1", kPass));
+  write("s2.yaml", scenario("s2", kFail));
+  write("sub/s3.yaml", scenario("s3", kPass));
+  const Result whole = runFollowsim("regress " + suite() + " -j 2 --out " + out("whole"));
+  ASSERT_EQ(whole.exit_code, 1) << whole.output;
+  const Result a = runFollowsim("regress " + suite() + " --shard 0/2 --out " + out("shard0"));
+  ASSERT_EQ(a.exit_code, 0) << a.output;  // run list s1, s2, sub/s3: shard 0/2 holds s1 and s3
+  const Result b = runFollowsim("regress " + suite() + " --shard 1/2 --out " + out("shard1"));
+  ASSERT_EQ(b.exit_code, 1) << b.output;
+  EXPECT_EQ(readJson(dir_ / "shard0" / "summary.json")["runs"].size() +
+                readJson(dir_ / "shard1" / "summary.json")["runs"].size(),
+            3u);
+
+  const Result m = runFollowsim("merge " + out("shard1") + " " + out("shard0") + " --out " + out("merged"));
+  ASSERT_EQ(m.exit_code, 1) << m.output;
+  const json merged = readJson(dir_ / "merged" / "summary.json");
+  EXPECT_EQ(deterministic(merged), deterministic(readJson(dir_ / "whole" / "summary.json")));
+  EXPECT_TRUE(merged["problems"].empty()) << merged["problems"].dump();
+  for (const char* run : {"s1", "s2", "s3"}) EXPECT_TRUE(fs::exists(dir_ / "merged" / run / "timeline.csv")) << run;
+  EXPECT_TRUE(fs::exists(dir_ / "merged" / "report.html"));
+
+  // A shard left out is reported, not silently dropped.
+  const Result partial = runFollowsim("merge " + out("shard1") + " --out " + out("partial"));
+  EXPECT_EQ(partial.exit_code, 2) << partial.output;
+  EXPECT_NE(partial.output.find("shard 0/2 is missing"), std::string::npos) << partial.output;
+}
+
+TEST_F(Regress, TimeoutKillsTheRunAndReportsIt) {
+  write("long.yaml", scenario("long", kPass, 600));
+  const fs::path junit = dir_ / "junit.xml";
+  const Result r = runFollowsim("regress " + suite() + " --timeout 1 --out " + out("o") + " --junit " + junit.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const json s = readJson(dir_ / "o" / "summary.json");
+  ASSERT_EQ(s.at("runs").size(), 1u);
+  EXPECT_EQ(s["runs"][0]["status"], "timeout");
+  EXPECT_LT(s["runs"][0]["wall_s"].get<double>(), 30) << "the run was not killed on time";
+  EXPECT_NE(readFile(junit).find("<error type=\"timeout\""), std::string::npos) << readFile(junit);
+}
+
+TEST_F(Regress, ListShowsTheShardOfTheSortedRunList) {
+  for (const char* f : {"b.yaml", "a.yaml", "sub/c.yaml", "sub/notes.txt", "d.yml"}) write(f, "name: x\n");
+  const Result all = runFollowsim("regress " + suite() + " --list");
+  ASSERT_EQ(all.exit_code, 0) << all.output;
+  const std::string s = suite();
+  EXPECT_EQ(all.output, "0 a " + s + "/a.yaml\n1 b " + s + "/b.yaml\n2 d " + s + "/d.yml\n3 c " + s + "/sub/c.yaml\n");
+  const Result shard = runFollowsim("regress " + suite() + " --list --shard 1/3");
+  ASSERT_EQ(shard.exit_code, 0) << shard.output;
+  EXPECT_EQ(shard.output, "1 b " + s + "/b.yaml\n");
+}
+
+TEST_F(Regress, BadShardAndMissingPathAreBadInput) {
+  write("a.yaml", "name: a\n");
+  for (const char* shard : {"2/2", "1", "-1/3", "0/0", "a/b"}) {
+    const Result r = runFollowsim("regress " + suite() + " --list --shard " + shard);
+    EXPECT_EQ(r.exit_code, 2) << shard << "\n" << r.output;
+    EXPECT_NE(r.output.find("--shard"), std::string::npos) << r.output;
+  }
+  const Result r = runFollowsim("regress " + (dir_ / "nope").string() + " --list");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("nope"), std::string::npos) << r.output;
+}
+
+}  // namespace

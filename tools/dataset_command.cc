@@ -1,0 +1,137 @@
+// followsim dataset: labelled synthetic stereo sequences, one folder per scenario
+// (layout in scenarios/dataset_recorder.h). --shard I/N takes the scenarios at positions
+// I, I + N, I + 2N, ... (0-based) of the list as given, so N processes with I = 0..N-1 split a
+// list without overlap. --bench adds frames/s of the export and of render-only on the same scene.
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "scenarios/dataset_recorder.h"
+#include "scenarios/recorders.h"
+#include "scenarios/runner.h"
+#include "scenarios/spec.h"
+#include "sim/egl_context.h"
+#include "sim/stereo_renderer.h"
+#include "sim/world.h"
+#include "tools/commands.h"
+
+#ifndef FOLLOWSIM_VERSION
+#define FOLLOWSIM_VERSION "unknown"
+#endif
+
+namespace followsim::tools {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+struct DatasetArgs {
+  std::vector<std::string> scenarios;
+  std::string out;
+  int every = 1;
+  std::string shard;
+  bool resume = false;
+  std::string tracker;
+  bool bench = false;
+};
+
+// "I/N" with 0 <= I < N.
+std::pair<int, int> parseShard(const std::string& text) {
+  int i = -1, n = 0;
+  char slash = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &i, &slash, &n, &rest) != 3 || slash != '/' || n < 1 || i < 0 ||
+      i >= n)
+    throw std::invalid_argument(fmt::format("--shard '{}' is not I/N with 0 <= I < N", text));
+  return {i, n};
+}
+
+// Stereo pairs per second of the colour renders alone, on the scenario's scene (as bench does).
+double renderOnlyFps(const ScenarioSpec& spec, int frames) {
+  processEglContext();
+  World world(spec.scene);
+  StereoRenderer renderer(world, spec.scene.camera);
+  cv::Mat left, right;
+  renderer.renderColour(left, right, nullptr);
+  const double tick = 1.0 / spec.scene.camera.rate_hz;
+  double render_s = 0;
+  for (int k = 1; k <= frames; ++k) {
+    world.advanceTo(k * tick);
+    const auto t0 = Clock::now();
+    renderer.renderColour(left, right, nullptr);
+    render_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  return frames / render_s;
+}
+
+int dataset(const DatasetArgs& args) {
+  std::vector<std::string> chosen = args.scenarios;
+  if (!args.shard.empty()) {
+    const auto [i, n] = parseShard(args.shard);
+    chosen.clear();
+    for (std::size_t k = static_cast<std::size_t>(i); k < args.scenarios.size(); k += static_cast<std::size_t>(n))
+      chosen.push_back(args.scenarios[k]);
+  }
+  // Every scenario is validated, and names checked unique, before anything is written.
+  std::vector<ScenarioSpec> specs;
+  std::set<std::string> names;
+  for (const auto& file : chosen) {
+    specs.push_back(loadScenario(file));
+    if (!names.insert(specs.back().name).second)
+      throw std::invalid_argument(fmt::format("two scenarios are named '{}' ({}): their sequences would share a folder",
+                                              specs.back().name, file));
+  }
+  if (args.every < 1) throw std::invalid_argument(fmt::format("--every {} must be at least 1", args.every));
+  prepareOutputDir(args.out);
+
+  for (const auto& spec : specs) {
+    DatasetOptions options;
+    options.every = args.every;
+    options.resume = args.resume;
+    options.software_version = FOLLOWSIM_VERSION;
+    options.tracker = args.tracker;
+    RunOptions run_options;
+    run_options.tracker = args.tracker;
+    Runner runner(spec, run_options);
+    DatasetRecorder recorder(fs::path(args.out) / spec.name, options);
+    ProgressLine progress;
+    runner.addObserver(recorder);
+    runner.addObserver(progress);
+    const RunResult result = runner.run();
+    progress.finish();
+    recorder.finish();
+    std::cout << fmt::format("{}: {} frames in {} ({} written, {} already there)\n", spec.name, recorder.frames(),
+                             (fs::path(args.out) / spec.name).string(), recorder.framesWritten(),
+                             recorder.framesSkipped());
+    if (args.bench) {
+      const double labelled = result.ticks.size() / result.cost.wall_s;
+      const double render = renderOnlyFps(spec, static_cast<int>(std::min<std::size_t>(result.ticks.size(), 150)));
+      std::cout << fmt::format(
+          "  bench: labelled export {:.1f} ticks/s (each tick labelled, {} frames written), render-only {:.1f} "
+          "stereo pairs/s, ratio {:.2f} ({}x{}, {})\n",
+          labelled, recorder.framesWritten(), render, labelled / render, spec.scene.camera.width,
+          spec.scene.camera.height, result.cost.gl_renderer);
+    }
+  }
+  return kExitOk;
+}
+}  // namespace
+
+void registerDataset(CLI::App& app) {
+  auto args = std::make_shared<DatasetArgs>();
+  auto* cmd = app.add_subcommand("dataset", "Export labelled synthetic stereo sequences from scenarios");
+  cmd->add_option("scenarios", args->scenarios, "scenario YAML files")->required();
+  cmd->add_option("--out", args->out, "output folder (one subfolder per scenario)")->required();
+  cmd->add_option("--every", args->every, "write every K-th camera tick")->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", args->shard, "I/N: only the scenarios at positions I, I+N, ... (0-based)");
+  cmd->add_flag("--resume", args->resume, "keep frames whose files all exist");
+  cmd->add_option("--tracker", args->tracker, "override the tracker that drives the robot");
+  cmd->add_flag("--bench", args->bench, "also print labelled frames/s against render-only frames/s");
+  cmd->callback([args] { guarded([args] { return dataset(*args); }); });
+}
+
+}  // namespace followsim::tools

@@ -1,0 +1,198 @@
+// `followsim regress` runs a scenario suite, each scenario in its own process; `followsim merge`
+// combines the outputs of shards run on several machines.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "scenarios/recorders.h"
+#include "scenarios/spec.h"
+#include "tools/commands.h"
+#include "tools/regress_report.h"
+#include "tools/regress_suite.h"
+#include "tools/regress_summary.h"
+
+namespace followsim::tools {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RegressArgs {
+  std::vector<std::string> paths;
+  int jobs = 1;
+  std::string tracker;
+  std::string out = "runs/regress";
+  std::string junit;
+  std::string shard = "0/1";
+  double timeout_s = 0;
+  bool list = false;
+};
+
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+  std::string junit;
+};
+
+void writeText(const std::string& text, const fs::path& file) {
+  if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out) throw OutputError("cannot write " + file.string());
+}
+
+// Writes summary.json, report.html and the JUnit file, prints the table; returns the exit status.
+int finish(const Summary& summary, const fs::path& out, const std::string& junit) {
+  writeSummary(summary, out / "summary.json");
+  writeReport(summary, out);
+  if (!junit.empty()) writeText(junitXml(summary, out), junit);
+  std::cout << formatTable(summary, out);
+  std::cout << fmt::format("{}: summary.json and report.html in {}{}\n", summary.passed() ? "PASSED" : "FAILED",
+                           out.string(), junit.empty() ? "" : ", JUnit XML in " + junit);
+  return exitStatus(summary);
+}
+
+int regress(const RegressArgs& args) {
+  const auto begun = std::chrono::steady_clock::now();
+  const std::vector<std::string> paths = args.paths.empty() ? std::vector<std::string>{scenariosDir()} : args.paths;
+  const std::vector<RunJob> all = expandRunList(paths);
+  const Shard shard = parseShard(args.shard);
+  const std::vector<RunJob> jobs = selectShard(all, shard);
+  if (args.list) {
+    for (const RunJob& j : jobs) std::cout << fmt::format("{} {} {}\n", j.index, j.name, j.scenario.string());
+    return kExitOk;
+  }
+  const fs::path out = args.out;
+  prepareOutputDir(out);
+
+  PoolOptions options;
+  options.jobs = args.jobs;
+  options.timeout_s = args.timeout_s;
+  options.tracker = args.tracker;
+  options.out_dir = out;
+  // The kernel's link to this very binary: it still works when the file is rebuilt meanwhile.
+  options.executable = "/proc/self/exe";
+  options.progress = ::isatty(STDERR_FILENO) != 0;
+
+  Summary summary;
+  summary.tracker = args.tracker;
+  summary.shard_index = shard.index;
+  summary.shard_count = shard.count;
+  summary.total_runs = static_cast<int>(all.size());
+  std::cout << fmt::format("followsim regress: {} of {} runs{}, {} at a time, outputs in {}\n", jobs.size(), all.size(),
+                           shard.count > 1 ? fmt::format(" (shard {}/{})", shard.index, shard.count) : "",
+                           args.jobs, out.string())
+            << std::flush;
+  summary.runs = runJobs(jobs, options);
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+  return finish(summary, out, args.junit);
+}
+
+// Copies a run folder into the merged output, unless it is already there.
+void copyRunFolder(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  if (!fs::exists(from)) return;
+  if (fs::exists(to) && fs::equivalent(from, to, ec)) return;
+  fs::create_directories(to);
+  fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+  if (ec) throw OutputError(fmt::format("cannot copy {} to {}: {}", from.string(), to.string(), ec.message()));
+}
+
+int merge(const MergeArgs& args) {
+  const fs::path out = args.out;
+  prepareOutputDir(out);
+  Summary merged;
+  merged.shard_count = 0;
+  std::map<int, RunOutcome> by_index;
+  std::map<int, std::string> source_of;
+  std::set<int> shards_seen;
+  int shard_count = -1;
+  bool first = true;
+  for (const std::string& d : args.dirs) {
+    const Summary s = readSummary(fs::path(d) / "summary.json");
+    if (first) {
+      merged.tracker = s.tracker;
+      merged.total_runs = s.total_runs;
+      first = false;
+    } else {
+      if (s.total_runs != merged.total_runs)
+        merged.problems.push_back(fmt::format("{} comes from a run list of {} runs, the others from {}", d,
+                                              s.total_runs, merged.total_runs));
+      if (s.tracker != merged.tracker)
+        merged.problems.push_back(fmt::format("{} ran tracker '{}', the others '{}'", d, s.tracker, merged.tracker));
+    }
+    if (s.shard_count > 0) {
+      if (shard_count >= 0 && s.shard_count != shard_count)
+        merged.problems.push_back(fmt::format("{} is shard {}/{}, the others of {}", d, s.shard_index, s.shard_count,
+                                              shard_count));
+      shard_count = s.shard_count;
+      shards_seen.insert(s.shard_index);
+    }
+    for (const std::string& p : s.problems) merged.problems.push_back(d + ": " + p);
+    merged.wall_s = std::max(merged.wall_s, s.wall_s);
+    for (const RunOutcome& r : s.runs) {
+      if (by_index.count(r.index)) {
+        merged.problems.push_back(fmt::format("run {} is in both {} and {}; kept the first", r.name,
+                                              source_of[r.index], d));
+        continue;
+      }
+      copyRunFolder(fs::path(d) / r.name, out / r.name);
+      by_index[r.index] = r;
+      source_of[r.index] = d;
+    }
+  }
+  for (int i = 0; i < shard_count; ++i)
+    if (!shards_seen.count(i)) merged.problems.push_back(fmt::format("shard {}/{} is missing", i, shard_count));
+  std::vector<int> missing;
+  for (int i = 0; i < merged.total_runs; ++i)
+    if (!by_index.count(i)) missing.push_back(i);
+  if (!missing.empty())
+    merged.problems.push_back(fmt::format("{} of {} runs are missing (run-list indices {})", missing.size(),
+                                          merged.total_runs, fmt::join(missing, ", ")));
+  for (auto& [index, r] : by_index) merged.runs.push_back(std::move(r));
+  std::cout << fmt::format("followsim merge: {} runs from {} folders into {}\n", merged.runs.size(), args.dirs.size(),
+                           out.string());
+  return finish(merged, out, args.junit);
+}
+
+}  // namespace
+
+void registerRegress(CLI::App& app) {
+  auto args = std::make_shared<RegressArgs>();
+  auto* cmd = app.add_subcommand(
+      "regress", "Run a scenario suite, N processes at a time; write summary.json, report.html, JUnit XML");
+  cmd->footer("Exit status: 0 every run passed, 1 an expectation failed, 2 a run crashed, timed out or did not load.");
+  cmd->add_option("paths", args->paths, "scenario files and folders (searched recursively for *.yaml); "
+                                        "default: the repository's scenarios folder");
+  cmd->add_option("-j,--jobs", args->jobs, "runs at a time")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--tracker", args->tracker, "override every scenario's tracker");
+  cmd->add_option("--out", args->out, "output folder: summary.json, report.html, one folder per run")
+      ->capture_default_str();
+  cmd->add_option("--junit", args->junit, "also write JUnit XML to this file");
+  cmd->add_option("--shard", args->shard, "run shard I of N of the sorted run list (every N-th run from I)")
+      ->capture_default_str();
+  cmd->add_option("--timeout", args->timeout_s,
+                  "per-run limit in seconds; a run past it is killed and fails (default: 60 + 20 x duration)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--list", args->list, "print the run list (index, name, file) of this shard and exit");
+  cmd->callback([args] { guarded([args] { return regress(*args); }); });
+}
+
+void registerMerge(CLI::App& app) {
+  auto args = std::make_shared<MergeArgs>();
+  auto* cmd = app.add_subcommand(
+      "merge", "Combine the output folders of `regress --shard` runs into one summary.json and report.html");
+  cmd->footer("Exit status as regress's; 2 also when a shard or run is missing or given twice.");
+  cmd->add_option("dirs", args->dirs, "output folders of the shards (each with a summary.json)")->required();
+  cmd->add_option("--out", args->out, "merged output folder (run folders are copied into it)")->required();
+  cmd->add_option("--junit", args->junit, "also write JUnit XML to this file");
+  cmd->callback([args] { guarded([args] { return merge(*args); }); });
+}
+
+}  // namespace followsim::tools

@@ -1,0 +1,347 @@
+#include "tools/regress_summary.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <deque>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace followsim::tools {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string toString(RunStatus status) {
+  switch (status) {
+    case RunStatus::kPassed: return "passed";
+    case RunStatus::kFailed: return "failed";
+    case RunStatus::kError: return "error";
+    case RunStatus::kCrashed: return "crashed";
+    case RunStatus::kTimeout: return "timeout";
+  }
+  return "error";
+}
+
+RunStatus runStatusFromString(const std::string& text) {
+  for (RunStatus s : {RunStatus::kPassed, RunStatus::kFailed, RunStatus::kError, RunStatus::kCrashed,
+                      RunStatus::kTimeout})
+    if (toString(s) == text) return s;
+  throw std::invalid_argument("unknown run status '" + text + "'");
+}
+
+bool Summary::passed() const { return problems.empty() && passedCount() == static_cast<int>(runs.size()); }
+
+int Summary::failedCount() const {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(),
+                                        [](const RunOutcome& r) { return r.status == RunStatus::kFailed; }));
+}
+
+int Summary::brokenCount() const {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const RunOutcome& r) { return r.broken(); }));
+}
+
+int Summary::passedCount() const {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const RunOutcome& r) { return r.passed(); }));
+}
+
+int exitStatus(const Summary& summary) {
+  if (summary.brokenCount() > 0 || !summary.problems.empty()) return 2;
+  return summary.failedCount() > 0 ? 1 : 0;
+}
+
+namespace {
+
+json numOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double numOrNan(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
+
+// A metric from metrics.json's "metrics" object by path ("following.mean_distance_m"); NaN when
+// absent or null.
+double metric(const json& metrics, const std::string& group, const std::string& key) {
+  if (!metrics.is_object() || !metrics.contains(group) || !metrics[group].is_object()) return NAN;
+  const json& g = metrics[group];
+  return g.contains(key) ? numOrNan(g[key]) : NAN;
+}
+
+std::string fixed(double v, int decimals) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : std::string("n/a");
+}
+
+std::string toUpper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string integer(double v) { return std::isfinite(v) ? fmt::format("{:.0f}", v) : std::string("n/a"); }
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        // XML 1.0 allows no control characters other than tab, newline and carriage return.
+        if (u < 0x20 && c != '\t' && c != '\n' && c != '\r') out += '?';
+        else out += c;
+    }
+  }
+  return out;
+}
+
+std::vector<json> failedExpectations(const RunOutcome& r) {
+  std::vector<json> out;
+  if (!r.expectations.is_array()) return out;
+  for (const json& e : r.expectations)
+    if (!e.value("passed", false)) out.push_back(e);
+  return out;
+}
+
+}  // namespace
+
+std::string describeExpectation(const json& e) {
+  const std::string key = e.value("key", std::string("?"));
+  const bool is_max = key.ends_with("_max") || key.ends_with("_max_s");
+  const double value = e.contains("value") ? numOrNan(e["value"]) : NAN;
+  const double bound = e.contains("bound") ? numOrNan(e["bound"]) : NAN;
+  std::string line = fmt::format("{} = {}, bound {} {}", key,
+                                 std::isfinite(value) ? fmt::format("{:.4g}", value) : "undefined",
+                                 is_max ? "<=" : ">=", fmt::format("{:.4g}", bound));
+  const std::string note = e.value("note", std::string());
+  if (!note.empty()) line += " (" + note + ")";
+  return line;
+}
+
+json toJson(const Summary& s) {
+  json runs = json::array();
+  for (const RunOutcome& r : s.runs) {
+    runs.push_back({{"index", r.index},
+                    {"name", r.name},
+                    {"scenario_file", r.scenario_file},
+                    {"status", toString(r.status)},
+                    {"passed", r.passed()},
+                    {"exit_code", r.exit_code},
+                    {"signal", r.signal},
+                    {"message", r.message},
+                    {"follow_distance_m", numOrNull(r.follow_distance_m)},
+                    {"settle_s", numOrNull(r.settle_s)},
+                    {"dir", r.name},
+                    {"log", r.name + "/log.txt"},
+                    {"metrics", r.metrics},
+                    {"expectations", r.expectations},
+                    {"wall_s", r.wall_s}});
+  }
+  json shard = s.shard_count == 0 ? json(nullptr) : json{{"index", s.shard_index}, {"count", s.shard_count}};
+  return json{{"tool", "followsim regress"},
+              {"tracker", s.tracker.empty() ? json(nullptr) : json(s.tracker)},
+              {"shard", shard},
+              {"merged", s.shard_count == 0},
+              {"total_runs", s.total_runs},
+              {"totals",
+               {{"runs", s.runs.size()},
+                {"passed", s.passedCount()},
+                {"failed", s.failedCount()},
+                {"broken", s.brokenCount()}}},
+              {"problems", s.problems},
+              {"passed", s.passed()},
+              {"runs", runs},
+              {"wall_s", s.wall_s}};
+}
+
+Summary summaryFromJson(const json& j, const std::string& source) {
+  try {
+    Summary s;
+    if (j.at("tracker").is_string()) s.tracker = j.at("tracker").get<std::string>();
+    if (j.at("shard").is_null()) {
+      s.shard_count = 0;
+    } else {
+      s.shard_index = j.at("shard").at("index").get<int>();
+      s.shard_count = j.at("shard").at("count").get<int>();
+    }
+    s.total_runs = j.at("total_runs").get<int>();
+    s.problems = j.value("problems", std::vector<std::string>{});
+    s.wall_s = j.value("wall_s", 0.0);
+    for (const json& r : j.at("runs")) {
+      RunOutcome o;
+      o.index = r.at("index").get<int>();
+      o.name = r.at("name").get<std::string>();
+      o.scenario_file = r.at("scenario_file").get<std::string>();
+      o.status = runStatusFromString(r.at("status").get<std::string>());
+      o.exit_code = r.at("exit_code").get<int>();
+      o.signal = r.value("signal", 0);
+      o.message = r.value("message", std::string());
+      o.follow_distance_m = numOrNan(r.value("follow_distance_m", json(nullptr)));
+      o.settle_s = numOrNan(r.value("settle_s", json(nullptr)));
+      o.metrics = r.value("metrics", json(nullptr));
+      o.expectations = r.value("expectations", json::array());
+      o.wall_s = r.value("wall_s", 0.0);
+      s.runs.push_back(std::move(o));
+    }
+    return s;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: not a followsim regress summary: {}", source, e.what()));
+  }
+}
+
+Summary readSummary(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(fmt::format("{}: malformed JSON: {}", file.string(), e.what()));
+  }
+  return summaryFromJson(j, file.string());
+}
+
+void writeSummary(const Summary& summary, const fs::path& file) {
+  std::ofstream out(file);
+  out << toJson(summary).dump(2) << "\n";
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+bool readRunMetrics(const fs::path& run_dir, RunOutcome& outcome) {
+  std::ifstream in(run_dir / "metrics.json");
+  if (!in) return false;
+  try {
+    json j;
+    in >> j;
+    if (!j.contains("metrics")) return false;
+    outcome.metrics = j["metrics"];
+    outcome.expectations = j.value("expectations", json::array());
+    return true;
+  } catch (const json::exception&) {
+    return false;
+  }
+}
+
+std::string logTail(const fs::path& file, int lines) {
+  std::ifstream in(file);
+  if (!in) return {};
+  std::deque<std::string> tail;
+  std::string line;
+  while (std::getline(in, line)) {
+    // A progress line rewritten with carriage returns keeps only its last state.
+    if (const auto cr = line.find_last_of('\r'); cr != std::string::npos && cr + 1 < line.size())
+      line = line.substr(cr + 1);
+    tail.push_back(line);
+    if (static_cast<int>(tail.size()) > lines) tail.pop_front();
+  }
+  std::string out;
+  for (const auto& l : tail) out += l + "\n";
+  return out;
+}
+
+std::string formatTable(const Summary& s, const fs::path& out_dir) {
+  struct Column {
+    std::string title;
+    bool left;
+  };
+  const std::vector<Column> columns = {{"scenario", true},  {"result", true},  {"dist m", false},
+                                       {"RMS err m", false}, {"P@50px", false}, {"S@0.5", false},
+                                       {"id sw", false},     {"loss max s", false}, {"coll", false},
+                                       {"wall s", false}};
+  std::vector<std::vector<std::string>> rows;
+  for (const RunOutcome& r : s.runs) {
+    const json& m = r.metrics;
+    rows.push_back({r.name, r.passed() ? "PASS" : (r.status == RunStatus::kFailed ? "FAIL" : toUpper(toString(r.status))),
+                    fixed(metric(m, "following", "mean_distance_m"), 2), fixed(metric(m, "following", "rms_error_m"), 3),
+                    fixed(metric(m, "tracking", "precision_50px"), 3), fixed(metric(m, "tracking", "success_50"), 3),
+                    integer(metric(m, "tracking", "id_switches")), fixed(metric(m, "tracking", "longest_loss_s"), 2),
+                    integer(metric(m, "safety", "collisions")), fixed(r.wall_s, 1)});
+  }
+  std::vector<size_t> width(columns.size());
+  for (size_t c = 0; c < columns.size(); ++c) {
+    width[c] = columns[c].title.size();
+    for (const auto& row : rows) width[c] = std::max(width[c], row[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string out;
+    for (size_t c = 0; c < cells.size(); ++c) {
+      if (c) out += "  ";
+      out += columns[c].left ? fmt::format("{:<{}}", cells[c], width[c]) : fmt::format("{:>{}}", cells[c], width[c]);
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out + "\n";
+  };
+  std::vector<std::string> titles;
+  for (const auto& c : columns) titles.push_back(c.title);
+  std::string out = line(titles);
+  size_t total = 0;
+  for (size_t w : width) total += w;
+  out += std::string(total + 2 * (width.size() - 1), '-') + "\n";
+  for (size_t i = 0; i < s.runs.size(); ++i) {
+    const RunOutcome& r = s.runs[i];
+    out += line(rows[i]);
+    if (r.status == RunStatus::kFailed) {
+      for (const json& e : failedExpectations(r)) out += "    FAIL " + describeExpectation(e) + "\n";
+    } else if (r.broken()) {
+      out += "    " + r.message + "; log: " + (out_dir / r.name / "log.txt").string() + "\n";
+      std::istringstream tail(logTail(out_dir / r.name / "log.txt", 5));
+      for (std::string l; std::getline(tail, l);) out += "    | " + l + "\n";
+    }
+  }
+  for (const auto& p : s.problems) out += "problem: " + p + "\n";
+  out += fmt::format("{} runs: {} passed, {} failed an expectation, {} did not finish (error, crash or timeout)\n",
+                     s.runs.size(), s.passedCount(), s.failedCount(), s.brokenCount());
+  return out;
+}
+
+std::string junitXml(const Summary& s, const fs::path& out_dir) {
+  std::string cases;
+  int failures = 0;
+  int errors = 0;
+  double time = 0;
+  for (const RunOutcome& r : s.runs) {
+    time += r.wall_s;
+    cases += fmt::format("    <testcase classname=\"followsim.regress\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"",
+                         xmlEscape(r.name), xmlEscape(r.scenario_file), r.wall_s);
+    if (r.passed()) {
+      cases += "/>\n";
+      continue;
+    }
+    cases += ">\n";
+    if (r.status == RunStatus::kFailed) {
+      ++failures;
+      std::string message;
+      std::string body;
+      for (const json& e : failedExpectations(r)) {
+        const std::string d = describeExpectation(e);
+        message += (message.empty() ? "" : "; ") + d;
+        body += d + "\n";
+      }
+      cases += fmt::format("      <failure type=\"expectation\" message=\"{}\">{}</failure>\n", xmlEscape(message),
+                           xmlEscape(body));
+    } else {
+      ++errors;
+      cases += fmt::format("      <error type=\"{}\" message=\"{}\">{}</error>\n", toString(r.status),
+                           xmlEscape(r.message), xmlEscape(logTail(out_dir / r.name / "log.txt", 40)));
+    }
+    cases += "    </testcase>\n";
+  }
+  for (const auto& p : s.problems) {
+    ++errors;
+    cases += fmt::format("    <testcase classname=\"followsim.regress\" name=\"merge\">\n"
+                         "      <error type=\"missing\" message=\"{}\"/>\n    </testcase>\n",
+                         xmlEscape(p));
+  }
+  const int tests = static_cast<int>(s.runs.size() + s.problems.size());
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += fmt::format("<testsuites name=\"followsim regress\" tests=\"{}\" failures=\"{}\" errors=\"{}\" time=\"{:.3f}\">\n",
+                     tests, failures, errors, time);
+  out += fmt::format("  <testsuite name=\"followsim.regress\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"0\" time=\"{:.3f}\">\n",
+                     tests, failures, errors, time);
+  out += cases;
+  out += "  </testsuite>\n</testsuites>\n";
+  return out;
+}
+
+}  // namespace followsim::tools
