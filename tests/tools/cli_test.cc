@@ -1,6 +1,8 @@
 // The followsim binary as a user meets it: exit codes, messages, deterministic outputs.
 
 #include <gtest/gtest.h>
+
+#include "tests/tools/run_followsim.h"
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -13,32 +15,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result runFollowsim(const std::string& args, const std::string& env = "") {
-  const fs::path log = fs::temp_directory_path() / ("followsim_cli_test_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = env + " " + FOLLOWSIM_BINARY + " " + args + " > " + log.string() + " 2>&1 < /dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.output = ss.str();
-  fs::remove(log);
-  return r;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using followsim::test::Result;
+using followsim::test::runFollowsim;
+using followsim::test::readFile;
 
 class Cli : public ::testing::Test {
  protected:

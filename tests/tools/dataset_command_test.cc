@@ -1,6 +1,8 @@
 // followsim dataset and followsim eval as a user meets them: folders, shards, exit codes, scores.
 
 #include <gtest/gtest.h>
+
+#include "tests/tools/run_followsim.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,25 +16,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result runFollowsim(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("followsim_dataset_cmd_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(FOLLOWSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1 < /dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.output = ss.str();
-  fs::remove(log);
-  return r;
-}
+using followsim::test::Result;
+using followsim::test::runFollowsim;
+using followsim::test::readFile;
 
 nlohmann::json readJson(const fs::path& p) {
   std::ifstream in(p);

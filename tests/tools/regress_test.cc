@@ -2,6 +2,8 @@
 // JUnit XML, the HTML report, crashes and timeouts, and shards merged back into one summary.
 
 #include <gtest/gtest.h>
+
+#include "tests/tools/run_followsim.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,33 +17,10 @@
 namespace {
 
 namespace fs = std::filesystem;
+using followsim::test::Result;
+using followsim::test::runFollowsim;
+using followsim::test::readFile;
 using nlohmann::json;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result runFollowsim(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("followsim_regress_test_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(FOLLOWSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1 < /dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.output = ss.str();
-  fs::remove(log);
-  return r;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 json readJson(const fs::path& p) {
   std::ifstream in(p);

@@ -1,6 +1,8 @@
 // `followsim track` on a recorded stereo sequence written to disk: outputs, layouts and errors.
 
 #include <gtest/gtest.h>
+
+#include "tests/tools/run_followsim.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,25 +22,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result runFollowsim(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("followsim_track_test_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(FOLLOWSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1 < /dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.output = ss.str();
-  fs::remove(log);
-  return r;
-}
+using followsim::test::Result;
+using followsim::test::runFollowsim;
+using followsim::test::readFile;
 
 std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
   std::ifstream in(p);
