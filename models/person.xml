@@ -20,7 +20,7 @@
       <geom name="person_pelvis" type="ellipsoid" pos="0 0 0.0525" size="0.1138 0.182 0.1138" rgba="0.15 0.15 0.2 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_torso" mocap="true" pos="0 0 1.0499" quat="1 0 0 0">
-      <geom name="person_torso" type="ellipsoid" pos="0 0 0.2363" size="0.112 0.2363 0.2363" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
+      <geom name="person_torso" type="ellipsoid" pos="0 0 0.2013" size="0.112 0.21 0.2625" rgba="0.2 0.3 0.7 1" contype="0" conaffinity="2" group="2"/>
     </body>
     <body name="person_head" mocap="true" pos="0 0 1.4524" quat="1 0 0 0">
       <geom name="person_head" type="ellipsoid" pos="0 0 0.1575" size="0.1085 0.0927 0.14" rgba="0.85 0.65 0.5 1" contype="0" conaffinity="2" group="2"/>

@@ -176,19 +176,19 @@ PersonShape PersonShape::fromHeight(double height_m) {
   s.foot_length_m = 0.152 * h;
   s.heel_length_m = 0.035 * h;
   s.foot_half_width_m = 0.0275 * h;
-  s.thigh_radius_m = 0.063 * h;
-  s.knee_radius_m = 0.046 * h;
-  s.calf_radius_m = 0.044 * h;
-  s.ankle_radius_m = 0.034 * h;
+  s.thigh_radius_m = 0.053 * h;  // between 0.063 H at the hip and 0.046 H at the knee
+  s.shin_radius_m = 0.039 * h;   // between 0.044 H at the calf and 0.034 H at the ankle
 
   s.pelvis_semi_axes_m = Vector3d(0.065, 0.104, 0.065) * h;
   s.pelvis_centre_z_m = 0.030 * h;
   s.lumbar_above_hip_m = 0.070 * h;
   s.torso_length_m = (0.830 - 0.600) * h;
-  s.chest_semi_axes_m = Vector3d(0.065, 0.113, 0.090) * h;
-  s.chest_centre_z_m = 0.150 * h;
-  s.waist_semi_axes_m = Vector3d(0.059, 0.095, 0.100) * h;
-  s.waist_centre_z_m = 0.060 * h;
+  // One ellipsoid from 0.035 H below the lumbar joint (inside the pelvis, so the waist is
+  // closed) to 0.035 H above the neck base (the collar), filling the shoulders out to the arms.
+  // Its smooth front leaves stereo matching only the shading: a narrower ellipsoid (more shading
+  // across the chest) keeps the stereo disparity test's error on the chest under 0.5 px at 2 m.
+  s.torso_semi_axes_m = Vector3d(0.064, 0.120, 0.150) * h;
+  s.torso_centre_z_m = 0.115 * h;
 
   s.shoulder_half_width_m = 0.100 * h;
   s.shoulder_below_neck_m = (0.830 - 0.818) * h;
@@ -196,13 +196,11 @@ PersonShape PersonShape::fromHeight(double height_m) {
   s.forearm_length_m = 0.146 * h;
   s.hand_length_m = 0.108 * h;
   s.upper_arm_radius_m = 0.035 * h;
-  s.forearm_radius_m = 0.028 * h;
-  s.hand_radius_m = 0.020 * h;
+  s.forearm_radius_m = 0.024 * h;  // between 0.028 H at the forearm and 0.020 H at the hand
 
   s.neck_length_m = (0.870 - 0.830) * h;
-  s.neck_radius_m = 0.036 * h;
-  s.head_semi_axes_m = Vector3d(0.062, 0.053, 0.066) * h;
-  s.head_centre_z_m = (1.0 - 0.830 - 0.066) * h;
+  s.head_semi_axes_m = Vector3d(0.062, 0.053, 0.080) * h;
+  s.head_centre_z_m = (1.0 - 0.830 - 0.080) * h;
   return s;
 }
 
@@ -294,60 +292,39 @@ std::string personMjcf(const PersonConfig& config, const std::string& name_prefi
       case PersonPart::kPelvis:
         ellipsoid({0, 0, sh.pelvis_centre_z_m}, sh.pelvis_semi_axes_m, c.pants);
         break;
-      case PersonPart::kTorso: {
-        const double shoulder_z = sh.torso_length_m - sh.shoulder_below_neck_m;
-        ellipsoid({0, 0, sh.chest_centre_z_m}, sh.chest_semi_axes_m, c.shirt);
-        ellipsoid({0, 0, sh.waist_centre_z_m}, sh.waist_semi_axes_m, c.shirt);
-        // Shoulder line, so the arms join the chest and the neck sits between the shoulders.
-        const double half = sh.shoulder_half_width_m - 0.4 * sh.upper_arm_radius_m;
-        capsule({-0.15 * sh.chest_semi_axes_m.x(), half, shoulder_z},
-                {-0.15 * sh.chest_semi_axes_m.x(), -half, shoulder_z}, 1.3 * sh.upper_arm_radius_m,
-                c.shirt);
+      case PersonPart::kTorso:
+        ellipsoid({0, 0, sh.torso_centre_z_m}, sh.torso_semi_axes_m, c.shirt);
         break;
-      }
       case PersonPart::kHead: {
         const Vector3d& a = sh.head_semi_axes_m;
-        const double hc = sh.head_centre_z_m;
-        ellipsoid({0, 0, hc}, a, c.skin);
+        const double top = sh.head_centre_z_m + a.z();
+        ellipsoid({0, 0, sh.head_centre_z_m}, a, c.skin);
         // Hair: a cap over the crown, sides and back, leaving the face and forehead bare.
-        const Vector3d hair_semi(1.08 * a.x(), 1.1 * a.y(), 0.82 * a.z());
-        ellipsoid({-0.12 * a.x(), 0, hc + 1.05 * a.z() - hair_semi.z()}, hair_semi, c.hair);
-        capsule({0, 0, -0.3 * sh.neck_radius_m}, {0, 0, sh.neck_length_m + 0.2 * a.z()},
-                sh.neck_radius_m, c.skin);
+        const Vector3d hair(1.08 * a.x(), 1.1 * a.y(), 0.68 * a.z());
+        ellipsoid({-0.12 * a.x(), 0, top + 0.04 * a.z() - hair.z()}, hair, c.hair);
         break;
       }
       case PersonPart::kUpperArmL:
-      case PersonPart::kUpperArmR: {
-        capsule({0, 0, 0}, {0, 0, -sh.upper_arm_length_m}, sh.upper_arm_radius_m, c.shirt);
+      case PersonPart::kUpperArmR:
+        // Starts a little below the shoulder joint, whose top the torso rounds off.
+        capsule({0, 0, -0.2 * sh.upper_arm_radius_m}, {0, 0, -sh.upper_arm_length_m},
+                sh.upper_arm_radius_m, c.shirt);
         break;
-      }
       case PersonPart::kLowerArmL:
       case PersonPart::kLowerArmR: {
-        // Long sleeve to the wrist, bare hand.
-        capsule({0, 0, 0}, {0, 0, -sh.forearm_length_m}, sh.forearm_radius_m, c.shirt);
-        const double top = sh.forearm_length_m + 0.6 * sh.hand_radius_m;
-        const double bottom = sh.forearm_length_m + sh.hand_length_m - sh.hand_radius_m;
-        capsule({0, 0, -top}, {0, 0, -bottom}, sh.hand_radius_m, c.skin);
+        // Bare forearm and hand in one capsule, its tip at the fingertips.
+        const double r = sh.forearm_radius_m;
+        capsule({0, 0, 0}, {0, 0, -(sh.forearm_length_m + sh.hand_length_m - r)}, r, c.skin);
         break;
       }
       case PersonPart::kThighL:
-      case PersonPart::kThighR: {
-        const double l = sh.thigh_length_m;
-        // Three capsules taper the thigh from the hip to the knee.
-        const double mid = 0.5 * (sh.thigh_radius_m + sh.knee_radius_m);
-        capsule({0, 0, 0}, {0, 0, -0.35 * l}, sh.thigh_radius_m, c.pants);
-        capsule({0, 0, -0.2 * l}, {0, 0, -0.65 * l}, mid, c.pants);
-        capsule({0, 0, -0.5 * l}, {0, 0, -l}, sh.knee_radius_m, c.pants);
+      case PersonPart::kThighR:
+        capsule({0, 0, 0}, {0, 0, -sh.thigh_length_m}, sh.thigh_radius_m, c.pants);
         break;
-      }
       case PersonPart::kShinL:
       case PersonPart::kShinR: {
-        const double l = sh.shin_length_m;
-        const double mid = 0.5 * (sh.calf_radius_m + sh.ankle_radius_m);
-        capsule({0, 0, 0}, {0, 0, -0.4 * l}, sh.calf_radius_m, c.pants);
-        capsule({0, 0, -0.3 * l}, {0, 0, -0.7 * l}, mid, c.pants);
-        capsule({0, 0, -0.6 * l}, {0, 0, -l + 0.6 * sh.ankle_radius_m}, sh.ankle_radius_m,
-                c.pants);
+        const double r = sh.shin_radius_m;
+        capsule({0, 0, 0}, {0, 0, -sh.shin_length_m + 0.6 * r}, r, c.pants);
         break;
       }
       case PersonPart::kFootL:

@@ -60,19 +60,15 @@ struct PersonShape {
   double foot_length_m = 0;      // heel to toe
   double heel_length_m = 0;      // heel behind the ankle joint
   double foot_half_width_m = 0;
-  double thigh_radius_m = 0;     // at the hip; tapers to knee_radius_m
-  double knee_radius_m = 0;
-  double calf_radius_m = 0;
-  double ankle_radius_m = 0;
+  double thigh_radius_m = 0;     // one capsule from the hip to the knee
+  double shin_radius_m = 0;      // one capsule from the knee to the ankle
   // Trunk.
   Eigen::Vector3d pelvis_semi_axes_m{0, 0, 0};  // ellipsoid, centred pelvis_centre_z_m above the hips
   double pelvis_centre_z_m = 0;
   double lumbar_above_hip_m = 0;  // torso origin above the pelvis origin
   double torso_length_m = 0;      // lumbar joint to neck base
-  Eigen::Vector3d chest_semi_axes_m{0, 0, 0};
-  double chest_centre_z_m = 0;    // above the lumbar joint
-  Eigen::Vector3d waist_semi_axes_m{0, 0, 0};
-  double waist_centre_z_m = 0;
+  Eigen::Vector3d torso_semi_axes_m{0, 0, 0};  // one ellipsoid, waist to shoulders
+  double torso_centre_z_m = 0;    // above the lumbar joint
   // Arms.
   double shoulder_half_width_m = 0;  // shoulder joint from the mid-sagittal plane
   double shoulder_below_neck_m = 0;  // shoulder joint below the neck base
@@ -80,13 +76,12 @@ struct PersonShape {
   double forearm_length_m = 0;
   double hand_length_m = 0;
   double upper_arm_radius_m = 0;
-  double forearm_radius_m = 0;
-  double hand_radius_m = 0;
+  double forearm_radius_m = 0;  // one capsule from the elbow to the fingertips
   // Head.
   double neck_length_m = 0;   // neck base to chin level
-  double neck_radius_m = 0;
+  // Head and neck as one ellipsoid: its lower end is the neck, its top at height_m standing.
   Eigen::Vector3d head_semi_axes_m{0, 0, 0};
-  double head_centre_z_m = 0;  // above the neck base; the head's top is at height_m standing
+  double head_centre_z_m = 0;  // above the neck base
 
   // Throws std::invalid_argument unless 0.5 m <= height_m <= 2.5 m.
   static PersonShape fromHeight(double height_m);
@@ -118,7 +113,10 @@ std::vector<Eigen::Vector3d> skeletonSamplePoints(const PersonShape& shape, cons
 
 // A <worldbody>-level MJCF fragment: one body "PREFIX_part" with mocap="true" per part, placed at
 // the pose of PersonScript(config).at(0), with geoms named PREFIX_part or PREFIX_part_N in the
-// part frame, coloured from config.clothes. Geoms have contype 0, conaffinity 2 (the robot's
+// part frame, coloured from config.clothes. Every geom costs a draw call in each render pass (on
+// llvmpipe about 45 us whatever its shape), so each part is one geom, plus the hair on the head
+// (PREFIX_head_1): 14 geoms a person. Colours: torso and upper arms shirt; pelvis, thighs and
+// shins pants; head, forearms and hands skin (sleeves end at the elbow); hair; shoes. Geoms have contype 0, conaffinity 2 (the robot's
 // contype bit 2 touches them; people touch neither each other nor the floor) and group 2.
 // Throws std::invalid_argument for an invalid height or path (see PersonScript).
 std::string personMjcf(const PersonConfig& config, const std::string& name_prefix);

@@ -289,6 +289,20 @@ TEST(PersonModel, MjcfLoadsWithThirteenMocapBodies) {
   }
 }
 
+// Every geom is a draw call in each colour and mask render (about 45 us apiece on llvmpipe):
+// one geom per part, plus the hair.
+TEST(PersonModel, AtMostFourteenGeomsPerPerson) {
+  PersonConfig c;
+  c.id = "a";
+  PosedPerson person(c);
+  const mjModel* m = person.model();
+  ASSERT_TRUE(m);
+  EXPECT_LE(m->ngeom, kPartCount + 1);
+  const int head = mj_name2id(m, mjOBJ_BODY, "p_head");
+  for (int b = 1; b < m->nbody; ++b)
+    EXPECT_EQ(m->body_geomnum[b], b == head ? 2 : 1) << mj_id2name(m, mjOBJ_BODY, b);
+}
+
 TEST(PersonModel, StandingHeightMatchesConfiguredHeight) {
   for (const double h : {1.5, 1.75, 1.95}) {
     PersonConfig c;
