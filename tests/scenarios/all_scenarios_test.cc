@@ -15,7 +15,7 @@ namespace {
 
 std::vector<std::string> scenarioFiles() {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(scenariosDir()))
+  for (const auto& e : std::filesystem::recursive_directory_iterator(scenariosDir()))
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   return files;
@@ -42,7 +42,9 @@ TEST(Scenarios, RepositoryHasTheStartingSet) {
 
 INSTANTIATE_TEST_SUITE_P(Repository, EveryScenario, ::testing::ValuesIn(scenarioFiles()),
                          [](const auto& info) {
-                           std::string name = std::filesystem::path(info.param).stem().string();
+                           std::string name = std::filesystem::relative(info.param, scenariosDir())
+                                                  .replace_extension()
+                                                  .string();
                            std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
                            return name;
                          });
