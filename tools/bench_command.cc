@@ -11,10 +11,8 @@
 
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
-#include "sim/egl_context.h"
-#include "sim/stereo_renderer.h"
-#include "sim/world.h"
 #include "tools/commands.h"
+#include "tools/render_bench.h"
 
 namespace followsim::tools {
 
@@ -32,25 +30,6 @@ struct BenchArgs {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-// Stereo pairs per second: both colour images of the scene as the scenario plays it (people
-// walking, robot standing). Only the render calls are timed, not the physics between them.
-double renderOnly(const ScenarioSpec& spec, int frames) {
-  processEglContext();
-  World world(spec.scene);
-  StereoRenderer renderer(world, spec.scene.camera);
-  cv::Mat left, right;
-  const double tick = 1.0 / spec.scene.camera.rate_hz;
-  renderer.renderColour(left, right, nullptr);  // warm-up: first use compiles shaders, uploads textures
-  double render_s = 0;
-  for (int k = 1; k <= frames; ++k) {
-    world.advanceTo(k * tick);
-    const auto t0 = Clock::now();
-    renderer.renderColour(left, right, nullptr);
-    render_s += std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  return frames / render_s;
 }
 
 double closedLoop(const ScenarioSpec& spec, int frames, const std::string& tracker, RunCost* cost) {
@@ -74,7 +53,7 @@ int bench(const BenchArgs& args) {
   std::vector<double> render_fps, loop_fps;
   RunCost cost;
   for (int r = 0; r < args.repeats; ++r) {
-    render_fps.push_back(renderOnly(spec, args.frames));
+    render_fps.push_back(renderOnlyPairsPerSecond(spec, args.frames));
     loop_fps.push_back(closedLoop(spec, args.frames, args.tracker, &cost));
     std::cerr << fmt::format("repeat {}: render-only {:.1f} pairs/s, closed loop {:.1f} ticks/s\n", r + 1,
                              render_fps.back(), loop_fps.back());

@@ -15,10 +15,9 @@
 #include "scenarios/recorders.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
-#include "sim/egl_context.h"
-#include "sim/stereo_renderer.h"
-#include "sim/world.h"
 #include "tools/commands.h"
+#include "tools/regress_suite.h"
+#include "tools/render_bench.h"
 
 #ifndef FOLLOWSIM_VERSION
 #define FOLLOWSIM_VERSION "unknown"
@@ -27,7 +26,6 @@
 namespace followsim::tools {
 
 namespace {
-using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 struct DatasetArgs {
@@ -40,40 +38,13 @@ struct DatasetArgs {
   bool bench = false;
 };
 
-// "I/N" with 0 <= I < N.
-std::pair<int, int> parseShard(const std::string& text) {
-  int i = -1, n = 0;
-  char slash = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &i, &slash, &n, &rest) != 3 || slash != '/' || n < 1 || i < 0 ||
-      i >= n)
-    throw std::invalid_argument(fmt::format("--shard '{}' is not I/N with 0 <= I < N", text));
-  return {i, n};
-}
-
-// Stereo pairs per second of the colour renders alone, on the scenario's scene (as bench does).
-double renderOnlyFps(const ScenarioSpec& spec, int frames) {
-  processEglContext();
-  World world(spec.scene);
-  StereoRenderer renderer(world, spec.scene.camera);
-  cv::Mat left, right;
-  renderer.renderColour(left, right, nullptr);
-  const double tick = 1.0 / spec.scene.camera.rate_hz;
-  double render_s = 0;
-  for (int k = 1; k <= frames; ++k) {
-    world.advanceTo(k * tick);
-    const auto t0 = Clock::now();
-    renderer.renderColour(left, right, nullptr);
-    render_s += std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  return frames / render_s;
-}
-
 int dataset(const DatasetArgs& args) {
   std::vector<std::string> chosen = args.scenarios;
   if (!args.shard.empty()) {
-    const auto [i, n] = parseShard(args.shard);
+    const Shard shard = parseShard(args.shard);
     chosen.clear();
-    for (std::size_t k = static_cast<std::size_t>(i); k < args.scenarios.size(); k += static_cast<std::size_t>(n))
+    for (std::size_t k = static_cast<std::size_t>(shard.index); k < args.scenarios.size();
+         k += static_cast<std::size_t>(shard.count))
       chosen.push_back(args.scenarios[k]);
   }
   // Every scenario is validated, and names checked unique, before anything is written.
@@ -109,7 +80,7 @@ int dataset(const DatasetArgs& args) {
                              recorder.framesSkipped());
     if (args.bench) {
       const double labelled = result.ticks.size() / result.cost.wall_s;
-      const double render = renderOnlyFps(spec, static_cast<int>(std::min<std::size_t>(result.ticks.size(), 150)));
+      const double render = renderOnlyPairsPerSecond(spec, static_cast<int>(std::min<std::size_t>(result.ticks.size(), 150)));
       std::cout << fmt::format(
           "  bench: labelled export {:.1f} ticks/s (each tick labelled, {} frames written), render-only {:.1f} "
           "stereo pairs/s, ratio {:.2f} ({}x{}, {})\n",
