@@ -17,7 +17,6 @@
 namespace followsim::tools {
 
 namespace {
-using Clock = std::chrono::steady_clock;
 
 struct BenchArgs {
   std::string scenario;
