@@ -13,6 +13,7 @@ inline constexpr int kExitBadInput = 2;
 void registerRun(CLI::App& app);
 void registerSnapshot(CLI::App& app);
 void registerBench(CLI::App& app);
+void registerBenchTrackers(CLI::App& app);
 void registerTrack(CLI::App& app);
 void registerDataset(CLI::App& app);
 void registerEval(CLI::App& app);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   followsim::tools::registerRun(app);
   followsim::tools::registerSnapshot(app);
   followsim::tools::registerBench(app);
+  followsim::tools::registerBenchTrackers(app);
   followsim::tools::registerTrack(app);
   followsim::tools::registerDataset(app);
   followsim::tools::registerEval(app);

@@ -140,6 +140,19 @@ TEST_F(Cli, EglThatCannotStartSaysWhichPlatformsItTried) {
   EXPECT_NE(r.output.find("device"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, BenchTrackersTimesEachTrackerOnTheSameFrames) {
+  const Result r = runFollowsim("bench-trackers " + write("s.yaml", kShortScenario).string() +
+                                " --frames 12 --trackers stereo,mil --json " + (dir_ / "b.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stereo"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mil"), std::string::npos) << r.output;
+  const std::string json = readFile(dir_ / "b.json");
+  EXPECT_NE(json.find("\"p95_ms\""), std::string::npos) << json;
+  const Result bad = runFollowsim("bench-trackers " + write("s2.yaml", kShortScenario).string() +
+                                  " --frames 5 --trackers nonesuch");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
 TEST_F(Cli, SnapshotWritesImagesLabelsAndCalibration) {
   const Result r = runFollowsim("snapshot " + write("s.yaml", kShortScenario).string() + " --at 2 --out " +
                                 (dir_ / "snap").string());
