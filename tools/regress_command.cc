@@ -8,11 +8,14 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <set>
 
 #include "scenarios/recorders.h"
 #include "scenarios/spec.h"
 #include "tools/commands.h"
+#include "tools/regress_compare.h"
 #include "tools/regress_report.h"
 #include "tools/regress_suite.h"
 #include "tools/regress_summary.h"
@@ -32,13 +35,23 @@ struct RegressArgs {
   std::string shard = "0/1";
   double timeout_s = 0;
   bool list = false;
+  std::string compare;  // an earlier output folder; empty: no comparison
 };
 
 struct MergeArgs {
   std::vector<std::string> dirs;
   std::string out;
   std::string junit;
+  std::string compare;  // an earlier output folder; empty: no comparison
 };
+
+// DIR/summary.json of --compare DIR, read before the output folder is prepared (DIR may be it).
+std::optional<Summary> readEarlier(const std::string& dir) {
+  if (dir.empty()) return std::nullopt;
+  const fs::path file = fs::path(dir) / "summary.json";
+  if (!fs::exists(file)) throw std::runtime_error("--compare: no summary.json in " + dir);
+  return readSummary(file);
+}
 
 void writeText(const std::string& text, const fs::path& file) {
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
@@ -53,7 +66,8 @@ int finish(const Summary& summary, const fs::path& out, const std::string& junit
   writeReport(summary, out);
   if (!junit.empty()) writeText(junitXml(summary, out), junit);
   std::cout << formatTable(summary, out);
-  std::cout << fmt::format("{}: summary.json and report.html in {}{}\n", summary.passed() ? "PASSED" : "FAILED",
+  const char* verdict = !summary.passed() ? "FAILED" : summary.regressedCount() > 0 ? "REGRESSED" : "PASSED";
+  std::cout << fmt::format("{}: summary.json and report.html in {}{}\n", verdict,
                            out.string(), junit.empty() ? "" : ", JUnit XML in " + junit);
   return exitStatus(summary);
 }
@@ -68,6 +82,8 @@ int regress(const RegressArgs& args) {
     for (const RunJob& j : jobs) std::cout << fmt::format("{} {} {}\n", j.index, j.name, j.scenario.string());
     return kExitOk;
   }
+  // Read the earlier summary first: --compare may name the --out folder itself, which is cleared next.
+  const std::optional<Summary> before = readEarlier(args.compare);
   const fs::path out = args.out;
   prepareOutputDir(out);
 
@@ -91,6 +107,7 @@ int regress(const RegressArgs& args) {
             << std::flush;
   summary.runs = runJobs(jobs, options);
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+  if (before) compareWith(summary, *before, args.compare);
   return finish(summary, out, args.junit);
 }
 
@@ -105,6 +122,7 @@ void copyRunFolder(const fs::path& from, const fs::path& to) {
 }
 
 int merge(const MergeArgs& args) {
+  const std::optional<Summary> before = readEarlier(args.compare);
   const fs::path out = args.out;
   prepareOutputDir(out);
   Summary merged;
@@ -144,6 +162,8 @@ int merge(const MergeArgs& args) {
       }
       copyRunFolder(fs::path(d) / r.name, out / r.name);
       by_index[r.index] = r;
+      // A shard's own --compare saw only its part of the runs: merge compares anew (merge --compare).
+      by_index[r.index].regressions.clear();
       source_of[r.index] = d;
     }
   }
@@ -156,6 +176,7 @@ int merge(const MergeArgs& args) {
     merged.problems.push_back(fmt::format("{} of {} runs are missing (run-list indices {})", missing.size(),
                                           merged.total_runs, fmt::join(missing, ", ")));
   for (auto& [index, r] : by_index) merged.runs.push_back(std::move(r));
+  if (before) compareWith(merged, *before, args.compare);
   std::cout << fmt::format("followsim merge: {} runs from {} folders into {}\n", merged.runs.size(), args.dirs.size(),
                            out.string());
   return finish(merged, out, args.junit);
@@ -167,7 +188,8 @@ void registerRegress(CLI::App& app) {
   auto args = std::make_shared<RegressArgs>();
   auto* cmd = app.add_subcommand(
       "regress", "Run a scenario suite, N processes at a time; write summary.json, report.html, JUnit XML");
-  cmd->footer("Exit status: 0 every run passed, 1 an expectation failed, 2 a run crashed, timed out or did not load.");
+  cmd->footer("Exit status: 0 every run passed, 1 an expectation failed or (with --compare) a metric regressed, "
+              "2 a run crashed, timed out or did not load.");
   cmd->add_option("paths", args->paths, "scenario files and folders (searched recursively for *.yaml); "
                                         "default: the repository's scenarios folder");
   cmd->add_option("-j,--jobs", args->jobs, "runs at a time")->check(CLI::PositiveNumber)->capture_default_str();
@@ -180,6 +202,9 @@ void registerRegress(CLI::App& app) {
   cmd->add_option("--timeout", args->timeout_s,
                   "per-run limit in seconds; a run past it is killed and fails (default: 60 + 20 x duration)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--compare", args->compare,
+                  "an earlier regress output folder: flag each metric that got worse than there beyond its "
+                  "tolerance (exit status 1); runs in only one of the two are listed as added or removed");
   cmd->add_flag("--list", args->list, "print the run list (index, name, file) of this shard and exit");
   cmd->callback([args] { guarded([args] { return regress(*args); }); });
 }
@@ -192,6 +217,8 @@ void registerMerge(CLI::App& app) {
   cmd->add_option("dirs", args->dirs, "output folders of the shards (each with a summary.json)")->required();
   cmd->add_option("--out", args->out, "merged output folder (run folders are copied into it)")->required();
   cmd->add_option("--junit", args->junit, "also write JUnit XML to this file");
+  cmd->add_option("--compare", args->compare,
+                  "an earlier regress or merge output folder: flag metrics that got worse, as regress --compare");
   cmd->callback([args] { guarded([args] { return merge(*args); }); });
 }
 

@@ -308,8 +308,18 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
                    summary.runs.size(), scope, summary.tracker.empty() ? "" : ", tracker " + html(summary.tracker),
                    summary.passedCount(), summary.failedCount(), summary.brokenCount());
   for (const auto& p : summary.problems) h += "<p class=\"fail\">" + html(p) + "</p>\n";
+  const bool compared = !summary.compared_with.empty();
+  if (compared) {
+    h += fmt::format("<p>Compared with <code>{}</code>: <span class=\"{}\">{} runs regressed</span>, {} added, {} "
+                     "removed.</p>\n",
+                     html(summary.compared_with), summary.regressedCount() > 0 ? "fail" : "pass",
+                     summary.regressedCount(), summary.added_runs.size(), summary.removed_runs.size());
+    for (const auto& n : summary.added_runs) h += "<p class=\"note\">added: " + html(n) + "</p>\n";
+    for (const auto& n : summary.removed_runs) h += "<p class=\"note\">removed: " + html(n) + "</p>\n";
+  }
   h += "<table><tr><th>scenario</th><th>result</th><th>mean distance m</th><th>RMS error m</th><th>precision@50px</th>"
-       "<th>success@0.5</th><th>id switches</th><th>longest loss s</th><th>collisions</th></tr>\n";
+       "<th>success@0.5</th><th>id switches</th><th>longest loss s</th><th>collisions</th>";
+  h += compared ? "<th>regressed</th></tr>\n" : "</tr>\n";
   for (const RunOutcome& r : summary.runs) {
     const json& m = r.metrics;
     h += fmt::format("<tr><td><a href=\"#{0}\">{0}</a></td><td class=\"{1}\">{2}</td><td>{3}</td><td>{4}</td><td>{5}</td>"
@@ -318,6 +328,11 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
                      cell(m, "following", "rms_error_m", "{:.3f}"), cell(m, "tracking", "precision_50px", "{:.3f}"),
                      cell(m, "tracking", "success_50", "{:.3f}"), cell(m, "tracking", "id_switches", "{:.0f}"),
                      cell(m, "tracking", "longest_loss_s", "{:.2f}"), cell(m, "safety", "collisions", "{:.0f}"));
+    if (compared) {
+      h.resize(h.size() - std::string("</tr>\n").size());
+      h += r.regressions.empty() ? std::string("<td>0</td></tr>\n")
+                                 : fmt::format("<td class=\"fail\">{}</td></tr>\n", r.regressions.size());
+    }
   }
   h += "</table>\n";
 
@@ -332,6 +347,12 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
       h += "</ul>\n";
     } else if (r.broken()) {
       h += "<p class=\"fail\">" + html(r.message) + "</p>\n<pre>" + html(logTail(dir / "log.txt", 40)) + "</pre>\n";
+    }
+    if (!r.regressions.empty()) {
+      h += "<p>Regressed against the earlier run:</p>\n<ul>\n";
+      for (const Regression& g : r.regressions)
+        h += "<li class=\"fail\">regressed " + html(describeRegression(g)) + "</li>\n";
+      h += "</ul>\n";
     }
     const Timeline tl = readTimeline(dir / "timeline.csv");
     if (tl.empty()) {

@@ -47,9 +47,14 @@ int Summary::passedCount() const {
   return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const RunOutcome& r) { return r.passed(); }));
 }
 
+int Summary::regressedCount() const {
+  return static_cast<int>(
+      std::count_if(runs.begin(), runs.end(), [](const RunOutcome& r) { return !r.regressions.empty(); }));
+}
+
 int exitStatus(const Summary& summary) {
   if (summary.brokenCount() > 0 || !summary.problems.empty()) return 2;
-  return summary.failedCount() > 0 ? 1 : 0;
+  return summary.failedCount() > 0 || summary.regressedCount() > 0 ? 1 : 0;
 }
 
 namespace {
@@ -106,6 +111,11 @@ std::vector<json> failedExpectations(const RunOutcome& r) {
 
 }  // namespace
 
+std::string describeRegression(const Regression& g) {
+  return fmt::format("{}: {} -> {} (tolerance {:g})", g.metric, fmt::format("{:.4g}", g.before),
+                     fmt::format("{:.4g}", g.after), g.tolerance);
+}
+
 std::string describeExpectation(const json& e) {
   const std::string key = e.value("key", std::string("?"));
   const bool is_max = key.ends_with("_max") || key.ends_with("_max_s");
@@ -122,6 +132,12 @@ std::string describeExpectation(const json& e) {
 json toJson(const Summary& s) {
   json runs = json::array();
   for (const RunOutcome& r : s.runs) {
+    json regressions = json::array();
+    for (const Regression& g : r.regressions)
+      regressions.push_back({{"metric", g.metric},
+                             {"before", numOrNull(g.before)},
+                             {"after", numOrNull(g.after)},
+                             {"tolerance", g.tolerance}});
     runs.push_back({{"index", r.index},
                     {"name", r.name},
                     {"scenario_file", r.scenario_file},
@@ -136,6 +152,7 @@ json toJson(const Summary& s) {
                     {"log", r.name + "/log.txt"},
                     {"metrics", r.metrics},
                     {"expectations", r.expectations},
+                    {"regressions", regressions},
                     {"wall_s", r.wall_s}});
   }
   json shard = s.shard_count == 0 ? json(nullptr) : json{{"index", s.shard_index}, {"count", s.shard_count}};
@@ -150,6 +167,12 @@ json toJson(const Summary& s) {
                 {"failed", s.failedCount()},
                 {"broken", s.brokenCount()}}},
               {"problems", s.problems},
+              {"compare", s.compared_with.empty()
+                              ? json(nullptr)
+                              : json{{"dir", s.compared_with},
+                                     {"regressed_runs", s.regressedCount()},
+                                     {"added", s.added_runs},
+                                     {"removed", s.removed_runs}}},
               {"passed", s.passed()},
               {"runs", runs},
               {"wall_s", s.wall_s}};
@@ -168,6 +191,12 @@ Summary summaryFromJson(const json& j, const std::string& source) {
     s.total_runs = j.at("total_runs").get<int>();
     s.problems = j.value("problems", std::vector<std::string>{});
     s.wall_s = j.value("wall_s", 0.0);
+    if (j.contains("compare") && j["compare"].is_object()) {
+      const json& c = j["compare"];
+      s.compared_with = c.at("dir").get<std::string>();
+      s.added_runs = c.value("added", std::vector<std::string>{});
+      s.removed_runs = c.value("removed", std::vector<std::string>{});
+    }
     for (const json& r : j.at("runs")) {
       RunOutcome o;
       o.index = r.at("index").get<int>();
@@ -182,6 +211,10 @@ Summary summaryFromJson(const json& j, const std::string& source) {
       o.metrics = r.value("metrics", json(nullptr));
       o.expectations = r.value("expectations", json::array());
       o.wall_s = r.value("wall_s", 0.0);
+      if (r.contains("regressions") && r["regressions"].is_array())
+        for (const json& g : r["regressions"])
+          o.regressions.push_back({g.at("metric").get<std::string>(), numOrNan(g.value("before", json(nullptr))),
+                                   numOrNan(g.value("after", json(nullptr))), g.value("tolerance", 0.0)});
       s.runs.push_back(std::move(o));
     }
     return s;
@@ -245,10 +278,10 @@ std::string formatTable(const Summary& s, const fs::path& out_dir) {
     std::string title;
     bool left;
   };
-  const std::vector<Column> columns = {{"scenario", true},  {"result", true},  {"dist m", false},
+  std::vector<Column> columns = {{"scenario", true},  {"result", true},  {"dist m", false},
                                        {"RMS err m", false}, {"P@50px", false}, {"S@0.5", false},
                                        {"id sw", false},     {"loss max s", false}, {"coll", false},
-                                       {"wall s", false}};
+                                       {"wall s", false}, {"regressed", false}};
   std::vector<std::vector<std::string>> rows;
   for (const RunOutcome& r : s.runs) {
     const json& m = r.metrics;
@@ -256,7 +289,12 @@ std::string formatTable(const Summary& s, const fs::path& out_dir) {
                     fixed(metric(m, "following", "mean_distance_m"), 2), fixed(metric(m, "following", "rms_error_m"), 3),
                     fixed(metric(m, "tracking", "precision_50px"), 3), fixed(metric(m, "tracking", "success_50"), 3),
                     integer(metric(m, "tracking", "id_switches")), fixed(metric(m, "tracking", "longest_loss_s"), 2),
-                    integer(metric(m, "safety", "collisions")), fixed(r.wall_s, 1)});
+                    integer(metric(m, "safety", "collisions")), fixed(r.wall_s, 1),
+                    s.compared_with.empty() ? std::string() : std::to_string(r.regressions.size())});
+  }
+  if (s.compared_with.empty()) {  // the "regressed" column only with --compare
+    columns.pop_back();
+    for (auto& row : rows) row.pop_back();
   }
   std::vector<size_t> width(columns.size());
   for (size_t c = 0; c < columns.size(); ++c) {
@@ -288,6 +326,13 @@ std::string formatTable(const Summary& s, const fs::path& out_dir) {
       std::istringstream tail(logTail(out_dir / r.name / "log.txt", 5));
       for (std::string l; std::getline(tail, l);) out += "    | " + l + "\n";
     }
+    for (const Regression& g : r.regressions) out += "    REGRESSED " + describeRegression(g) + "\n";
+  }
+  if (!s.compared_with.empty()) {
+    for (const auto& n : s.added_runs) out += fmt::format("added: {} (not in {})\n", n, s.compared_with);
+    for (const auto& n : s.removed_runs) out += fmt::format("removed: {} (in {}, not run now)\n", n, s.compared_with);
+    out += fmt::format("compared with {}: {} runs regressed, {} added, {} removed\n", s.compared_with,
+                       s.regressedCount(), s.added_runs.size(), s.removed_runs.size());
   }
   for (const auto& p : s.problems) out += "problem: " + p + "\n";
   out += fmt::format("{} runs: {} passed, {} failed an expectation, {} did not finish (error, crash or timeout)\n",

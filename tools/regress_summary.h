@@ -25,6 +25,15 @@ std::string toString(RunStatus status);
 // The inverse of toString; throws std::invalid_argument for any other text.
 RunStatus runStatusFromString(const std::string& text);
 
+// A metric of a run that got worse than in an earlier regression (`regress --compare DIR`) by
+// more than its tolerance (see tools/regress_compare.h).
+struct Regression {
+  std::string metric;  // "group.key" in metrics.json, e.g. "tracking.precision_50px"
+  double before = NAN;
+  double after = NAN;
+  double tolerance = 0;
+};
+
 // One scenario run of a regression.
 struct RunOutcome {
   int index = 0;              // position in the expanded, unsharded run list (the merge order)
@@ -39,6 +48,7 @@ struct RunOutcome {
   nlohmann::json metrics;          // metrics.json's "metrics" object, or null without metrics.json
   nlohmann::json expectations = nlohmann::json::array();  // metrics.json's "expectations"
   double wall_s = 0;               // wall-clock seconds the process ran (not deterministic)
+  std::vector<Regression> regressions;  // --compare: metrics worse than the earlier run's
 
   bool passed() const { return status == RunStatus::kPassed; }
   // Did the process fail to finish (error, crash or timeout), rather than pass or fail a check?
@@ -54,15 +64,22 @@ struct Summary {
   std::vector<RunOutcome> runs;  // in index order
   std::vector<std::string> problems;  // merge: missing shards or runs; empty when complete
   double wall_s = 0;         // wall-clock seconds of the whole regression (not deterministic)
+  // --compare DIR: the earlier output folder (empty when not compared), and the runs found only in
+  // this regression (added) or only in the earlier one (removed). Neither counts as a failure.
+  std::string compared_with;
+  std::vector<std::string> added_runs;
+  std::vector<std::string> removed_runs;
 
   bool passed() const;  // every run passed and nothing is missing
   int failedCount() const;
   int brokenCount() const;
   int passedCount() const;
+  int regressedCount() const;  // runs with at least one regressed metric
 };
 
 // The regression's exit status: 0 all passed, 1 an expectation failed (and every run finished),
-// 2 a run crashed, timed out or stopped on bad input, or the merge found runs missing.
+// 2 a run crashed, timed out or stopped on bad input, or the merge found runs missing. A metric
+// that regressed against --compare's earlier run also gives 1 (when nothing gives 2).
 int exitStatus(const Summary& summary);
 
 // summary.json. Wall-clock figures are kept under keys named wall_s; everything else is
@@ -94,5 +111,8 @@ std::string logTail(const std::filesystem::path& file, int lines);
 // One line for a failed expectation from metrics.json, e.g.
 // "tracking.precision_50px_min = 0.812, bound >= 0.95".
 std::string describeExpectation(const nlohmann::json& expectation);
+
+// One line for a regressed metric, e.g. "tracking.precision_50px: 0.95 -> 0.81 (tolerance 0.01)".
+std::string describeRegression(const Regression& regression);
 
 }  // namespace followsim::tools

@@ -178,6 +178,64 @@ TEST_F(Regress, ShardsMergedGiveTheSameSummaryAsOneRun) {
   EXPECT_NE(partial.output.find("shard 0/2 is missing"), std::string::npos) << partial.output;
 }
 
+TEST_F(Regress, CompareFlagsAWorseMetricAndListsAddedAndRemovedRuns) {
+  write("a.yaml", scenario("a", kPass));
+  write("gone.yaml", scenario("gone", kPass));
+  const Result first = runFollowsim("regress " + suite() + " -j 2 --out " + out("o1"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_EQ(first.output.find("regressed"), std::string::npos) << "no column without --compare\n" << first.output;
+
+  // An unedited copy of the first run, and one where a's following distance never came as close.
+  fs::create_directories(dir_ / "o1_same");
+  fs::copy_file(dir_ / "o1" / "summary.json", dir_ / "o1_same" / "summary.json");
+  json s1 = readJson(dir_ / "o1" / "summary.json");
+  ASSERT_EQ(s1["runs"][0]["name"], "a");
+  json& min_distance = s1["runs"][0]["metrics"]["following"]["min_distance_m"];
+  ASSERT_TRUE(min_distance.is_number()) << s1.dump(2);
+  const double after = min_distance.get<double>();
+  min_distance = after + 0.5;
+  std::ofstream(dir_ / "o1" / "summary.json") << s1.dump(2);
+
+  fs::remove(dir_ / "suite" / "gone.yaml");
+  write("new.yaml", scenario("new", kPass));
+  const Result second = runFollowsim("regress " + suite() + " -j 2 --out " + out("o2") + " --compare " + out("o1"));
+  ASSERT_EQ(second.exit_code, 1) << second.output;
+  EXPECT_NE(second.output.find("REGRESSED following.min_distance_m"), std::string::npos) << second.output;
+  EXPECT_EQ(count(second.output, "REGRESSED "), 1u) << second.output;
+  EXPECT_NE(second.output.find("REGRESSED: summary.json"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("added: new"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("removed: gone"), std::string::npos) << second.output;
+
+  const json s2 = readJson(dir_ / "o2" / "summary.json");
+  ASSERT_EQ(s2.at("runs").size(), 2u) << s2.dump(2);
+  EXPECT_EQ(s2["runs"][0]["name"], "a");
+  EXPECT_EQ(s2["runs"][0]["status"], "passed") << "a regression is not an expectation failure";
+  ASSERT_EQ(s2["runs"][0]["regressions"].size(), 1u) << s2.dump(2);
+  const json& g = s2["runs"][0]["regressions"][0];
+  EXPECT_EQ(g["metric"], "following.min_distance_m");
+  EXPECT_DOUBLE_EQ(g["before"].get<double>(), after + 0.5);
+  EXPECT_DOUBLE_EQ(g["after"].get<double>(), after);
+  EXPECT_DOUBLE_EQ(g["tolerance"].get<double>(), 0.05);
+  EXPECT_TRUE(s2["runs"][1]["regressions"].empty()) << "new has nothing to compare with";
+  EXPECT_EQ(s2["compare"]["added"], json::array({"new"}));
+  EXPECT_EQ(s2["compare"]["removed"], json::array({"gone"}));
+  EXPECT_EQ(s2["compare"]["regressed_runs"], 1);
+  EXPECT_NE(readFile(dir_ / "o2" / "report.html").find("regressed following.min_distance_m"), std::string::npos);
+
+  // The same metrics: nothing regressed; a run added or removed is not a failure.
+  const Result same = runFollowsim("regress " + suite() + " --out " + out("o3") + " --compare " + out("o2"));
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_EQ(same.output.find("REGRESSED"), std::string::npos) << same.output;
+  const Result moved = runFollowsim("regress " + suite() + " --out " + out("o4") + " --compare " + out("o1_same"));
+  EXPECT_EQ(moved.exit_code, 0) << moved.output;
+  EXPECT_NE(moved.output.find("removed: gone"), std::string::npos) << moved.output;
+
+  // No summary.json to compare with is bad input.
+  const Result missing = runFollowsim("regress " + suite() + " --out " + out("o5") + " --compare " + out("nope"));
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("--compare"), std::string::npos) << missing.output;
+}
+
 TEST_F(Regress, TimeoutKillsTheRunAndReportsIt) {
   write("long.yaml", scenario("long", kPass, 600));
   const fs::path junit = dir_ / "junit.xml";
