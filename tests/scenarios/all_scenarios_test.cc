@@ -9,6 +9,7 @@
 #include "scenarios/metrics.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
+#include "tests/scenarios/run_scenario.h"
 
 namespace followsim {
 namespace {
@@ -24,15 +25,7 @@ std::vector<std::string> scenarioFiles() {
 class EveryScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryScenario, PassesItsExpectationsWithTheOracle) {
-  const ScenarioSpec spec = loadScenario(GetParam());
-  RunOptions options;
-  options.tracker = "oracle";
-  Runner runner(spec, options);
-  const RunResult result = runner.run();
-  ASSERT_FALSE(result.ticks.empty());
-  const auto checks = evaluate(computeMetrics(result.ticks, result.spec), result.spec.expect);
-  EXPECT_FALSE(checks.empty()) << spec.name << " has no expect: block";
-  for (const auto& c : checks) EXPECT_TRUE(c.passed) << spec.name << ": " << describe(c);
+  test::expectScenarioPasses(GetParam(), "oracle");
 }
 
 TEST(Scenarios, RepositoryHasTheStartingSet) {

@@ -13,6 +13,7 @@
 #include "scenarios/metrics.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
+#include "tests/scenarios/run_scenario.h"
 
 namespace followsim {
 namespace {
@@ -20,16 +21,7 @@ namespace {
 class StereoTrackerChallenge : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StereoTrackerChallenge, PassesItsExpectations) {
-  const std::filesystem::path file = std::filesystem::path(scenariosDir()) / (GetParam() + ".yaml");
-  const ScenarioSpec spec = loadScenario(file);
-  RunOptions options;
-  options.tracker = "stereo";
-  Runner runner(spec, options);
-  const RunResult result = runner.run();
-  ASSERT_FALSE(result.ticks.empty());
-  const auto checks = evaluate(computeMetrics(result.ticks, result.spec), result.spec.expect);
-  ASSERT_FALSE(checks.empty()) << spec.name << " has no expect: block";
-  for (const auto& c : checks) EXPECT_TRUE(c.passed) << spec.name << ": " << describe(c);
+  test::expectScenarioPasses(std::filesystem::path(scenariosDir()) / (GetParam() + ".yaml"), "stereo");
 }
 
 INSTANTIATE_TEST_SUITE_P(Passing, StereoTrackerChallenge,

@@ -9,22 +9,12 @@
 #include "sim/ground_truth.h"
 #include "sim/stereo_renderer.h"
 #include "sim/world.h"
+#include "tests/sim/one_person_scene.h"
 
 namespace followsim {
 namespace {
 
-SceneConfig oneStandingPerson(double distance_m, double lateral_m = 0, double heading_rad = M_PI) {
-  SceneConfig c;
-  c.world = "hall";
-  PersonConfig p;
-  p.id = "target";
-  p.target = true;
-  p.start = {distance_m, lateral_m};
-  p.start_heading_rad = heading_rad;
-  p.has_start_heading = true;
-  c.people.push_back(p);
-  return c;
-}
+using test::oneStandingPerson;
 
 struct Rendered {
   cv::Mat left, right, depth, mask_left, mask_right;

@@ -13,23 +13,13 @@
 #include "sim/ground_truth.h"
 #include "sim/stereo_renderer.h"
 #include "sim/world.h"
+#include "tests/sim/one_person_scene.h"
 #include "tracking/stereo_range.h"
 
 namespace followsim {
 namespace {
 
-SceneConfig oneStandingPerson(double distance_m, double lateral_m, double heading_rad) {
-  SceneConfig c;
-  c.world = "hall";
-  PersonConfig p;
-  p.id = "target";
-  p.target = true;
-  p.start = {distance_m, lateral_m};
-  p.start_heading_rad = heading_rad;
-  p.has_start_heading = true;
-  c.people.push_back(p);
-  return c;
-}
+using test::oneStandingPerson;
 
 // The central part of a person's box that StereoRange measures (torso): the same fractions as
 // its defaults, so the truth is the depth of the surface the matcher actually sees.
