@@ -53,7 +53,8 @@ nlohmann::json boxJson(const cv::Rect2d& b) { return {b.x, b.y, b.width, b.heigh
 TimelineRecorder::TimelineRecorder(const fs::path& file) : file_(file), out_(openOrThrow(file)) {
   out_ << "t,robot_x,robot_y,robot_yaw,target_x,target_y,target_distance,target_visible,"
           "tracker_ran,est_seen,est_state,est_confidence,est_x,est_y,est_w,est_h,est_px,est_py,est_pz,"
-          "cmd_v,cmd_omega,follower_mode,odom_x,odom_y,odom_yaw,nearest_person,contacts\n";
+          "cmd_v,cmd_omega,follower_mode,odom_x,odom_y,odom_yaw,nearest_person,contacts,"
+          "target_in_left,target_box_x,target_box_y,target_box_w,target_box_h\n";
 }
 
 void TimelineRecorder::onTick(const TickView& view) {
@@ -62,13 +63,15 @@ void TimelineRecorder::onTick(const TickView& view) {
   const TargetEstimate& e = r.estimate;
   out_ << fmt::format(
       "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{},{},{:.3f},{:.1f},{:.1f},{:.1f},"
-      "{:.1f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{}\n",
+      "{:.1f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{:.1f},{:.1f},"
+      "{:.1f},{:.1f}\n",
       r.t_s, r.robot_W.x(), r.robot_W.y(), r.robot_W.z(), target.p_W_pelvis.x(),
       target.p_W_pelvis.y(), r.target_distance_m, target.visible_fraction, r.tracker_ran ? 1 : 0,
       e.seen ? 1 : 0, r.tracker_ran ? toString(e.state) : "none", e.confidence, e.box.x, e.box.y,
       e.box.width, e.box.height, e.p_CT.x(), e.p_CT.y(), e.p_CT.z(), r.command.v_mps,
       r.command.omega_radps, r.follower_mode, r.odom.x_m, r.odom.y_m, r.odom.yaw_rad,
-      r.nearest_person_m, r.contacts);
+      r.nearest_person_m, r.contacts, target.in_left ? 1 : 0, target.box_left.x, target.box_left.y,
+      target.box_left.width, target.box_left.height);
   if (!out_) throw OutputError("cannot write " + file_.string() + " (disk full?)");
 }
 

@@ -191,6 +191,57 @@ double AppearanceModel::likelihood(const cv::Rect2d& box) const {
   return count > 0 ? sum / count : 0;
 }
 
+bool AppearanceModel::silhouetteExtent(double centre_px, double top_px, double bottom_px,
+                                       double core_half_px, double max_half_px, double* left_px,
+                                       double* right_px) const {
+  if (bin_image_.empty()) return false;
+  const int r0 = std::max(roi_.y, static_cast<int>(top_px));
+  const int r1 = std::min(roi_.br().y, static_cast<int>(bottom_px));
+  const int rows = r1 - r0;
+  if (rows < 4) return false;
+  auto columns = [&](double from, double to) {
+    return cv::Rect(static_cast<int>(from), r0, std::max(0, static_cast<int>(to) - static_cast<int>(from)), rows) & roi_;
+  };
+  const cv::Rect core = columns(centre_px - core_half_px, centre_px + core_half_px + 1);
+  const double surround = std::max(4.0, 0.6 * max_half_px);
+  const cv::Rect left_bg = columns(centre_px - max_half_px - surround, centre_px - max_half_px);
+  const cv::Rect right_bg = columns(centre_px + max_half_px + 1, centre_px + max_half_px + 1 + surround);
+  if (core.area() <= 0 || left_bg.area() + right_bg.area() <= 0) return false;
+  const cv::Mat person = histogram(core);
+  cv::Mat background = cv::Mat::zeros(1, bins(), CV_32F);
+  for (const cv::Rect& bg : {left_bg, right_bg})
+    if (bg.area() > 0) background += histogram(bg) * (static_cast<double>(bg.area()) / (left_bg.area() + right_bg.area()));
+  // A bin is the person's when the core holds clearly more of it than the background does.
+  std::vector<uchar> is_person(bins(), 0);
+  for (int b = 0; b < bins(); ++b) {
+    const float f = person.at<float>(b), g = background.at<float>(b);
+    is_person[b] = f > 0.005f && f > 1.5f * g;
+  }
+  const int c_lo = std::max(roi_.x, static_cast<int>(centre_px - max_half_px));
+  const int c_hi = std::min(roi_.br().x - 1, static_cast<int>(centre_px + max_half_px));
+  const int c0 = std::clamp(static_cast<int>(centre_px), c_lo, c_hi);
+  if (c_hi < c_lo) return false;
+  const int min_count = std::max(3, rows / 25);
+  auto is_person_column = [&](int c) {
+    int n = 0;
+    for (int r = r0; r < r1; ++r) n += is_person[bin_image_.at<uchar>(r - roi_.y, c - roi_.x)];
+    return n >= min_count;
+  };
+  // Outwards from the centre until a few columns in a row hold no person colours (the gap
+  // between a swinging arm and the body is not an edge).
+  auto edge = [&](int step) {
+    int last = c0, misses = 0;
+    for (int c = c0; c >= c_lo && c <= c_hi; c += step) {
+      if (is_person_column(c)) last = c, misses = 0;
+      else if (++misses > 3) break;
+    }
+    return last;
+  };
+  *left_px = edge(-1);
+  *right_px = edge(+1) + 1;
+  return true;
+}
+
 double AppearanceModel::shirtTop(const cv::Rect2d& box, double from_px, double to_px) const {
   if (w_up_.empty() || bin_image_.empty()) return -1;
   const cv::Rect cols = partRect(cv::Rect2d(box.x, roi_.y, box.width, roi_.height), 0, 1);

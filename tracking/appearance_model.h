@@ -66,6 +66,14 @@ class AppearanceModel {
   // Mean target likelihood (0..1) of the body parts of `box`, with the weights of the last
   // search(); 0 before any search.
   double likelihood(const cv::Rect2d& box) const;
+  // Left and right edges (columns) of the person standing at column centre_px between rows
+  // top_px and bottom_px, from a colour model of this frame alone: the colours of a central
+  // strip (half-width core_half_px, surely the person) against those of the strips just beyond
+  // max_half_px either side (surely background). A column belongs to the person when enough of
+  // its pixels have person colours; arms, hair and a stride count as well as the clothes. False
+  // when the region has no pixels there.
+  bool silhouetteExtent(double centre_px, double top_px, double bottom_px, double core_half_px,
+                        double max_half_px, double* left_px, double* right_px) const;
   // Top row of the shirt inside the columns of `box`, searched between rows from_px and to_px:
   // the first row whose upper-body likelihood reaches half the densest row's. -1 when none.
   double shirtTop(const cv::Rect2d& box, double from_px, double to_px) const;

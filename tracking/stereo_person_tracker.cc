@@ -145,6 +145,24 @@ struct StereoPersonTracker::Impl {
     return apparent_height_m + 0.6 * (h - apparent_height_m);
   }
 
+  // The box narrowed or widened to the person's silhouette in this frame (a side view is
+  // narrower than the first view, a stride or a swinging arm wider); the box as given when the
+  // frame has nothing to measure there.
+  cv::Rect2d visibleWidth(const cv::Rect2d& box, double u_px, double z_m) const {
+    const double fx = calib.intrinsics.fx;
+    double left = 0, right = 0;
+    if (!appearance.silhouetteExtent(u_px, box.y, box.br().y, 0.5 * fx * p.core_width_m / z_m,
+                                     0.5 * fx * p.max_width_m / z_m, &left, &right))
+      return box;
+    const double min_w = fx * p.min_width_m / z_m;
+    if (right - left < min_w) {
+      const double mid = 0.5 * (left + right);
+      left = mid - 0.5 * min_w;
+      right = mid + 0.5 * min_w;
+    }
+    return cv::Rect2d(left, box.y, right - left, box.height);
+  }
+
   void init(const StereoFrame& frame, const cv::Rect2d& box, const Odometry& odom) {
     const auto& K = calib.intrinsics;
     double z = 0, ratio = 0;
@@ -240,8 +258,9 @@ struct StereoPersonTracker::Impl {
                                  10.0, 0.5 * img.cols));
     const cv::Rect2d pred_clip = clipped(pred_box, img);
     const double roi_top = std::min(pred_box.y, boxAt(u_pred, z_pred, person_height_m).y) - 0.1 * pred_box.height;
-    cv::Rect roi(cv::Rect2d(pred_box.x - shift, roi_top, pred_box.width + 2 * shift,
-                            pred_box.br().y - roi_top));
+    // Wide enough for the background strips of visibleWidth() beside any candidate.
+    const double half = std::max(0.5 * pred_box.width, 0.8 * K.fx * p.max_width_m / z_pred) + shift;
+    cv::Rect roi(cv::Rect2d(u_pred - half, roi_top, 2 * half, pred_box.br().y - roi_top));
     if (lost) roi = cv::Rect(0, 0, img.cols, img.rows);
     roi &= cv::Rect(0, 0, img.cols, img.rows);
     appearance.setFrame(img, roi);
@@ -295,7 +314,7 @@ struct StereoPersonTracker::Impl {
       state = TrackState::kTracking;
       const Eigen::Vector3d p_C = odomToCamera(kalman.position(), pelvisY(), odom, p.mount);
       e.seen = true;
-      e.box = clipped(best->box, img);
+      e.box = clipped(visibleWidth(best->box, best->u_px, best->z_m), img);
       e.p_CT = p_C;
       e.has_position = true;
       last_confidence = std::clamp(0.5 * best->similarity + 0.5 * best->ratio, 0.0, 1.0);

@@ -27,6 +27,9 @@ struct StereoPersonTrackerParams {
   AppearanceParams appearance;
   PatchDisparityParams patches;
   HogDetectorParams hog;
+  double min_width_m = 0.25;       // the output box's width follows the silhouette within these
+  double max_width_m = 1.1;        // bounds (side views, strides, swinging arms), measured against
+  double core_width_m = 0.16;      // the colours of a central strip this wide
   double lateral_sigma_px = 6;     // measurement noise of the box centre
   double disparity_sigma_px = 0.5; // measurement noise of the region disparity
   double depth_gate_min_m = 0.3;   // candidates outside predicted range +- max(min, frac * range)
