@@ -15,7 +15,17 @@ int AppearanceModel::bins() const {
   return params_.hue_bins * params_.saturation_bins + params_.grey_bins;
 }
 
-void AppearanceModel::setFrame(const cv::Mat& bgr, const cv::Rect& roi) {
+double AppearanceModel::meanBrightness(const cv::Mat& bgr) {
+  double sum = 0;
+  int n = 0;
+  for (int r = 4; r < bgr.rows; r += 8) {
+    const cv::Vec3b* p = bgr.ptr<cv::Vec3b>(r);
+    for (int c = 4; c < bgr.cols; c += 8, ++n) sum += p[c][0] + p[c][1] + p[c][2];
+  }
+  return n > 0 ? sum / (3.0 * n) : 0;
+}
+
+void AppearanceModel::setFrame(const cv::Mat& bgr, const cv::Rect& roi, double gain) {
   roi_ = roi & cv::Rect(0, 0, bgr.cols, bgr.rows);
   if (roi_.area() <= 0) {
     bin_image_.release();
@@ -34,13 +44,16 @@ void AppearanceModel::setFrame(const cv::Mat& bgr, const cv::Rect& roi) {
     lut_s[i] = static_cast<uchar>(std::clamp((i - smin) * sb / std::max(1, 256 - smin), 0, sb - 1));
     lut_v[i] = static_cast<uchar>(std::min(gb - 1, i * gb / 256));
   }
+  uchar gained[256];
+  for (int i = 0; i < 256; ++i) gained[i] = cv::saturate_cast<uchar>(i * gain);
   for (int r = 0; r < roi_.height; ++r) {
     const uchar* p = hsv_.ptr<uchar>(r);
     uchar* b = bin_image_.ptr<uchar>(r);
     for (int c = 0; c < roi_.width; ++c, p += 3) {
-      const bool chromatic = p[1] >= smin && p[2] >= vmin;
+      const uchar v = gained[p[2]];
+      const bool chromatic = p[1] >= smin && v >= vmin;
       b[c] = chromatic ? static_cast<uchar>(lut_h[p[0]] * sb + lut_s[p[1]])
-                       : static_cast<uchar>(chroma + lut_v[p[2]]);
+                       : static_cast<uchar>(chroma + lut_v[v]);
     }
   }
 }

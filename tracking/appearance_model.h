@@ -43,8 +43,10 @@ class AppearanceModel {
   explicit AppearanceModel(const AppearanceParams& params = {});
 
   // Prepares the frame: colour bins of the pixels inside roi (clipped to the image). describe()
-  // and search() only see this region. Reuses internal buffers.
-  void setFrame(const cv::Mat& bgr, const cv::Rect& roi);
+  // and search() only see this region. Brightness (HSV value) is multiplied by gain first, so
+  // that a caller that measures a global change of illumination can undo it. Reuses internal
+  // buffers.
+  void setFrame(const cv::Mat& bgr, const cv::Rect& roi, double gain = 1.0);
   // Histograms of the body parts of `box` (left image px; may extend past the image).
   PartHistograms describe(const cv::Rect2d& box) const;
 
@@ -77,6 +79,9 @@ class AppearanceModel {
   // Top row of the shirt inside the columns of `box`, searched between rows from_px and to_px:
   // the first row whose upper-body likelihood reaches half the densest row's. -1 when none.
   double shirtTop(const cv::Rect2d& box, double from_px, double to_px) const;
+
+  // Mean grey level of a sparse grid over the whole image, for gain control.
+  static double meanBrightness(const cv::Mat& bgr);
 
   // NCC of two histograms (cv::compareHist HISTCMP_CORREL).
   static double ncc(const cv::Mat& a, const cv::Mat& b);

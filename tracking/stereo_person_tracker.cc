@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include <cstdio>
+#include <cstdlib>
+static const bool kDbg = std::getenv("FST_DEBUG") != nullptr;  // DEBUG-REMOVE
 
 #include "tracking/stereo_range.h"
 
@@ -35,6 +38,7 @@ struct StereoPersonTracker::Impl {
   std::int64_t frames = 0;
   TrackState state = TrackState::kTracking;
   double last_confidence = 1;
+  double reference_brightness = 0;  // the first frame's, for gain control
 
   struct Candidate {
     cv::Rect2d box;     // full (unclipped) person box at the measured range
@@ -49,6 +53,8 @@ struct StereoPersonTracker::Impl {
     Eigen::Matrix2d R_O = Eigen::Matrix2d::Identity();
     PartHistograms parts;
     double score = -std::numeric_limits<double>::infinity();
+    const char* why = "";  // DEBUG-REMOVE
+    double zm = 0;  // DEBUG-REMOVE
   };
 
   Impl(const TrackerContext& c, const StereoPersonTrackerParams& params)
@@ -90,7 +96,8 @@ struct StereoPersonTracker::Impl {
   // Range of the person in box: patches near expected_disparity (when > 0) or the dominant
   // disparity otherwise. Returns false without a usable range.
   bool measureRange(const StereoFrame& frame, const cv::Rect2d& box, double expected_z_m,
-                    double gate_m, double* z_m, double* ratio, int* samples_out) {
+                    double gate_m, double* z_m, double* ratio, int* samples_out,
+                    int* closer_out = nullptr) {
     const cv::Rect2d region = depthRegion(box);
     double d_lo, d_hi;
     if (expected_z_m > 0) {
@@ -108,7 +115,18 @@ struct StereoPersonTracker::Impl {
       const double zs = std::max(0.3, expected_z_m - p.surface_to_centre_m);
       const double d_ref = fB() / zs;
       const double tol = std::max(1.0, d_ref - fB() / (zs + gate_m));
-      a = agreeWith(samples, d_ref, tol);
+      // The person is the tightest well-supported cluster inside the gate; the median of the
+      // whole gate would drift with background or an occluder that falls inside it.
+      std::vector<PatchSample> in_gate;
+      for (const auto& s : samples)
+        if (std::abs(s.disparity_px - d_ref) <= tol) in_gate.push_back(s);
+      a = dominantDisparity(in_gate, std::max(1.0, p.cluster_fraction * d_ref));
+      if (closer_out) {
+        *closer_out = 0;
+        for (const auto& s : samples) *closer_out += s.disparity_px > d_ref + tol;
+      }
+      a.samples = static_cast<int>(samples.size());
+      a.ratio = samples.empty() ? 0 : static_cast<double>(a.inliers) / samples.size();
     } else {
       a = dominantDisparity(samples, 1.0);
     }
@@ -143,6 +161,14 @@ struct StereoPersonTracker::Impl {
     const double h = std::clamp(shirt_height_m + head_above_shirt_m, 0.5 * person_height_m,
                                 1.05 * person_height_m);
     return apparent_height_m + 0.6 * (h - apparent_height_m);
+  }
+
+  // Undoes a global change of illumination (lights dimmed or brightened), as a camera's
+  // automatic exposure would: the brightness of the whole frame against the first one's.
+  double gain(const cv::Mat& img) const {
+    const double now = AppearanceModel::meanBrightness(img);
+    if (reference_brightness <= 0 || now <= 0) return 1.0;
+    return std::clamp(reference_brightness / now, 1.0 / p.max_gain, p.max_gain);
   }
 
   // The box narrowed or widened to the person's silhouette in this frame (a side view is
@@ -182,6 +208,7 @@ struct StereoPersonTracker::Impl {
     kalman.init(cameraToOdom(cameraPoint(u, z), odom, p.mount), measurementCov(z, odom));
     const cv::Rect2d full = boxAt(u, z);
     appearance = AppearanceModel(p.appearance);
+    reference_brightness = AppearanceModel::meanBrightness(frame.left);
     appearance.setFrame(frame.left, cv::Rect(clipped(full | box, frame.left)));
     appearance.init(appearance.describe(full));
     appearance.search(full, 0, 1);
@@ -199,16 +226,18 @@ struct StereoPersonTracker::Impl {
                 double gate_m, bool lost, double t_unseen) {
     double z = 0, ratio = 0;
     bool bearing_only = false;
-    int n = 0;
-    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio, &n)) {
+    int n = 0, closer = 0;
+    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio, &n, &closer)) {
       // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
-      // the predicted range, if nothing nearer was seen there (ratio counts patches in the gate).
-      if (lost || n > 1) return;
+      // the predicted range, only while the track is fresh and when nothing nearer stands in
+      // the box (an occluder).
+      if (lost || t_unseen > p.bearing_only_after_s || closer > std::max(1, n / 4)) { c.why = "norange"; return; }
       bearing_only = true;
       z = z_pred;
     }
-    if (!lost && std::abs(z - z_pred) > gate_m) return;
-    if (!lost && !bearing_only && ratio < p.min_depth_ratio) return;
+    c.zm = z; c.ratio = ratio;
+    if (!lost && std::abs(z - z_pred) > gate_m) { c.why = "gate"; return; }
+    if (!lost && !bearing_only && ratio < p.min_depth_ratio) { c.why = "ratio"; return; }
     c.z_m = z;
     c.ratio = ratio;
     c.height_m = measureHeight(c.box, z);
@@ -224,11 +253,11 @@ struct StereoPersonTracker::Impl {
       if ((c.p_O - last_seen_O).norm() > 0.5 + p.max_target_speed_mps * t_unseen) return;
     } else {
       c.d2 = kalman.mahalanobis2(c.p_O, c.R_O);
-      if (c.d2 > p.gate_chi2) return;
+      if (c.d2 > p.gate_chi2) { c.why = "maha"; return; }
     }
     c.parts = appearance.describe(c.box);
     c.similarity = appearance.similarity(c.parts);
-    if (c.similarity < (lost ? p.reacquire_similarity : p.min_similarity)) return;
+    if (c.similarity < (lost ? p.reacquire_similarity : p.min_similarity)) { c.why = "sim"; return; }
     c.likelihood = appearance.likelihood(c.box);
     c.score = c.likelihood + 0.25 * c.similarity + 0.1 * ratio - 0.005 * c.d2;
   }
@@ -263,15 +292,23 @@ struct StereoPersonTracker::Impl {
     cv::Rect roi(cv::Rect2d(u_pred - half, roi_top, 2 * half, pred_box.br().y - roi_top));
     if (lost) roi = cv::Rect(0, 0, img.cols, img.rows);
     roi &= cv::Rect(0, 0, img.cols, img.rows);
-    appearance.setFrame(img, roi);
+    appearance.setFrame(img, roi, gain(img));
 
     std::vector<Candidate> candidates;
     const cv::Rect2d search_box = pred_clip.area() > 0 ? pred_box : boxAt(K.cx, z_pred);
-    for (const auto& hit : appearance.search(search_box, shift, 3)) {
-      Candidate c;
-      c.u_px = hit.box.x + 0.5 * hit.box.width;
-      c.box = hit.box;
-      candidates.push_back(c);
+    auto add_hits = [&](const cv::Rect2d& box, int hits) {
+      for (const auto& hit : appearance.search(box, shift, hits)) {
+        Candidate c;
+        c.u_px = hit.box.x + 0.5 * hit.box.width;
+        c.box = hit.box;
+        candidates.push_back(c);
+      }
+    };
+    if (lost) {
+      // The prediction says little about the range by now: look for people of every size.
+      for (const double z : {1.5, 2.5, 4.0, 6.5, 10.0}) add_hits(boxAt(K.cx, z, person_height_m), 2);
+    } else {
+      add_hits(search_box, 3);
     }
     // HOG where the whole person should be in view; every frame while the target is missing.
     const bool fits = pred_box.y >= 0 && pred_box.br().y <= img.rows;
@@ -303,6 +340,11 @@ struct StereoPersonTracker::Impl {
         best = &c;
     }
 
+    if (kDbg) {  // DEBUG-REMOVE
+      std::fprintf(stderr, "t %.3f st %d zp %.2f up %.0f gate %.2f |", frame.stamp_s, (int)state, z_pred, u_pred, gate_m);
+      for (auto& c : candidates) std::fprintf(stderr, " [%c u %.0f z %.2f R %.2f s %.2f d2 %.1f %s%s]", &c < &candidates[0] + (candidates.size() - (candidates.size())) ? 'x' : 'c', c.u_px, c.zm, c.ratio, c.similarity, c.d2, c.why, &c == best ? " *" : "");
+      std::fprintf(stderr, "\n");
+    }
     TargetEstimate e;
     if (best) {
       if (lost) kalman.init(best->p_O, best->R_O);

@@ -30,11 +30,14 @@ struct StereoPersonTrackerParams {
   double min_width_m = 0.25;       // the output box's width follows the silhouette within these
   double max_width_m = 1.1;        // bounds (side views, strides, swinging arms), measured against
   double core_width_m = 0.16;      // the colours of a central strip this wide
+  double max_gain = 4;             // gain control undoes brightness changes up to this factor
   double lateral_sigma_px = 6;     // measurement noise of the box centre
   double disparity_sigma_px = 0.5; // measurement noise of the region disparity
   double depth_gate_min_m = 0.3;   // candidates outside predicted range +- max(min, frac * range)
   double depth_gate_frac = 0.10;
   double depth_gate_growth_mps = 0.5;  // the gate widens by this per second unseen
+  double cluster_fraction = 0.08;  // the range is the patch cluster within +- this share of disparity
+  double bearing_only_after_s = 0.15;  // a candidate without a range counts only this soon after a fix
   double min_depth_ratio = 0.15;   // a candidate needs this share of patches at the gated depth
   double gate_chi2 = 13.8;         // Mahalanobis gate (99.9 % for 2 degrees of freedom)
   double min_similarity = 0.4;     // appearance NCC a tracked candidate needs
