@@ -25,7 +25,8 @@ int snapshot(const SnapshotArgs& args) {
   prepareOutputDir(args.out);
   RunOptions options;
   options.tracker = args.tracker;
-  options.stop_at_s = args.at_s;
+  // Up to the first camera tick at or after --at (ticks need not fall on it exactly).
+  options.stop_at_s = args.at_s + 1.0 / spec.scene.camera.rate_hz;
   Runner runner(spec, options);
   SnapshotRecorder recorder(args.out, args.at_s);
   runner.addObserver(recorder);

@@ -256,17 +256,25 @@ bool AppearanceModel::silhouetteExtent(double centre_px, double top_px, double b
 }
 
 double AppearanceModel::shirtTop(const cv::Rect2d& box, double from_px, double to_px) const {
-  if (w_up_.empty() || bin_image_.empty()) return -1;
+  if (!model_.valid || bin_image_.empty()) return -1;
   const cv::Rect cols = partRect(cv::Rect2d(box.x, roi_.y, box.width, roi_.height), 0, 1);
   const int r0 = std::max(roi_.y, static_cast<int>(from_px));
   const int r1 = std::min(roi_.br().y, static_cast<int>(to_px));
   if (cols.width <= 0 || r1 - r0 < 3) return -1;
+  // The shirt's colours against those of the scanned rows themselves: a colour the model holds
+  // only a trace of (background at the model's edges, the ceiling above a head) must not count.
+  const cv::Mat scanned = histogram(cv::Rect(cols.x, r0, cols.width, r1 - r0));
+  std::vector<float> w(bins());
+  for (int b = 0; b < bins(); ++b) {
+    const float m = model_.upper.at<float>(b);
+    w[b] = m / (m + scanned.at<float>(b) + 1e-3f);
+  }
   rows_.assign(r1 - r0, 0.f);
   float densest = 0;
   for (int r = r0; r < r1; ++r) {
     const uchar* b = bin_image_.ptr<uchar>(r - roi_.y) + (cols.x - roi_.x);
     float s = 0;
-    for (int c = 0; c < cols.width; ++c) s += w_up_[b[c]];
+    for (int c = 0; c < cols.width; ++c) s += w[b[c]];
     rows_[r - r0] = s / static_cast<float>(cols.width);
     densest = std::max(densest, rows_[r - r0]);
   }

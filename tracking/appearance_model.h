@@ -77,7 +77,7 @@ class AppearanceModel {
   bool silhouetteExtent(double centre_px, double top_px, double bottom_px, double core_half_px,
                         double max_half_px, double* left_px, double* right_px) const;
   // Top row of the shirt inside the columns of `box`, searched between rows from_px and to_px:
-  // the first row whose upper-body likelihood reaches half the densest row's. -1 when none.
+  // the first row whose share of shirt colours reaches half the densest row's. -1 when none.
   double shirtTop(const cv::Rect2d& box, double from_px, double to_px) const;
 
   // Mean grey level of a sparse grid over the whole image, for gain control.

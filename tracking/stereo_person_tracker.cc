@@ -156,6 +156,7 @@ struct StereoPersonTracker::Impl {
     const cv::Rect2d standing = boxAt(box.x + 0.5 * box.width, z_m, person_height_m);
     const double shirt = appearance.shirtTop(standing, standing.y - 0.1 * standing.height,
                                              standing.y + 0.65 * standing.height);
+    if (kDbg) std::fprintf(stderr, "  shirt %.1f standing.y %.1f h %.1f app %.2f\n", shirt, standing.y, standing.height, apparent_height_m);  // DEBUG-REMOVE
     if (shirt <= 2) return apparent_height_m;
     const double shirt_height_m = p.camera_height_m - (shirt - K.cy) * z_m / K.fy;
     const double h = std::clamp(shirt_height_m + head_above_shirt_m, 0.5 * person_height_m,
