@@ -53,6 +53,7 @@ struct StereoPersonTracker::Impl {
     Eigen::Matrix2d R_O = Eigen::Matrix2d::Identity();
     PartHistograms parts;
     double score = -std::numeric_limits<double>::infinity();
+    cv::Vec2d support{0, -1};  // columns spanned by patches at the person's range (empty: lo > hi)
     const char* why = "";  // DEBUG-REMOVE
     double zm = 0;  // DEBUG-REMOVE
   };
@@ -97,7 +98,7 @@ struct StereoPersonTracker::Impl {
   // disparity otherwise. Returns false without a usable range.
   bool measureRange(const StereoFrame& frame, const cv::Rect2d& box, double expected_z_m,
                     double gate_m, double* z_m, double* ratio, int* samples_out,
-                    int* closer_out = nullptr) {
+                    int* closer_out = nullptr, cv::Vec2d* support_out = nullptr) {
     const cv::Rect2d region = depthRegion(box);
     double d_lo, d_hi;
     if (expected_z_m > 0) {
@@ -132,6 +133,13 @@ struct StereoPersonTracker::Impl {
     }
     *ratio = a.ratio;
     *samples_out = a.samples;
+    if (support_out && a.inliers >= 3) {
+      const double tol = std::max(1.0, p.cluster_fraction * a.disparity_px);
+      (*support_out) = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+      for (const auto& s : samples)
+        if (std::abs(s.disparity_px - a.disparity_px) <= tol)
+          (*support_out) = {std::min((*support_out)[0], s.centre.x), std::max((*support_out)[1], s.centre.x)};
+    }
     if ((a.inliers >= 3 || (a.inliers >= 1 && 2 * a.inliers >= a.samples)) && a.disparity_px > 0) {
       *z_m = fB() / a.disparity_px + p.surface_to_centre_m;
       return true;
@@ -175,12 +183,20 @@ struct StereoPersonTracker::Impl {
   // The box narrowed or widened to the person's silhouette in this frame (a side view is
   // narrower than the first view, a stride or a swinging arm wider); the box as given when the
   // frame has nothing to measure there.
-  cv::Rect2d visibleWidth(const cv::Rect2d& box, double u_px, double z_m) const {
+  // support: columns spanned by patches at the person's range; the silhouette reaches at most
+  // depth_support_margin_m beyond them (a neighbour in similar colours is not the person).
+  cv::Rect2d visibleWidth(const cv::Rect2d& box, double u_px, double z_m,
+                          cv::Vec2d support = {0, -1}) const {
     const double fx = calib.intrinsics.fx;
     double left = 0, right = 0;
     if (!appearance.silhouetteExtent(u_px, box.y, box.br().y, 0.5 * fx * p.core_width_m / z_m,
                                      0.5 * fx * p.max_width_m / z_m, &left, &right))
       return box;
+    if (support[0] <= support[1]) {
+      const double margin = fx * p.depth_support_margin_m / z_m;
+      left = std::max(left, support[0] - margin);
+      right = std::min(right, support[1] + margin);
+    }
     const double min_w = fx * p.min_width_m / z_m;
     if (right - left < min_w) {
       const double mid = 0.5 * (left + right);
@@ -228,7 +244,7 @@ struct StereoPersonTracker::Impl {
     double z = 0, ratio = 0;
     bool bearing_only = false;
     int n = 0, closer = 0;
-    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio, &n, &closer)) {
+    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio, &n, &closer, &c.support)) {
       // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
       // the predicted range, only while the track is fresh and when nothing nearer stands in
       // the box (an occluder).
@@ -357,7 +373,7 @@ struct StereoPersonTracker::Impl {
       state = TrackState::kTracking;
       const Eigen::Vector3d p_C = odomToCamera(kalman.position(), pelvisY(), odom, p.mount);
       e.seen = true;
-      e.box = clipped(visibleWidth(best->box, best->u_px, best->z_m), img);
+      e.box = clipped(visibleWidth(best->box, best->u_px, best->z_m, best->support), img);
       e.p_CT = p_C;
       e.has_position = true;
       last_confidence = std::clamp(0.5 * best->similarity + 0.5 * best->ratio, 0.0, 1.0);

@@ -29,7 +29,8 @@ struct StereoPersonTrackerParams {
   HogDetectorParams hog;
   double min_width_m = 0.25;       // the output box's width follows the silhouette within these
   double max_width_m = 1.1;        // bounds (side views, strides, swinging arms), measured against
-  double core_width_m = 0.16;      // the colours of a central strip this wide
+  double core_width_m = 0.16;      // the colours of a central strip this wide, and reaching at
+  double depth_support_margin_m = 0.3;   // most this beyond the patches at the person's range
   double max_gain = 4;             // gain control undoes brightness changes up to this factor
   double lateral_sigma_px = 6;     // measurement noise of the box centre
   double disparity_sigma_px = 0.5; // measurement noise of the region disparity
