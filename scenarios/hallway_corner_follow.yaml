@@ -13,7 +13,7 @@ duration: 36
 world: hallway
 camera: {width: 640, height: 480, fovy_deg: 60, baseline: 0.12, mount_height: 1.0, rate_hz: 15}
 robot: {start: [8.0, 0, 0], max_speed: 1.2}
-tracker: {type: oracle}
+tracker: {type: stereo}
 controller: {follow_distance: 1.5}
 people:
   - id: target

@@ -68,5 +68,44 @@ TEST(AppearanceModel, SearchFindsShiftedPerson) {
   EXPECT_NEAR(hits[0].box.x + 0.5 * hits[0].box.width, truth.x + 0.5 * truth.width, 4.0);
 }
 
+TEST(AppearanceModel, SilhouetteExtentMeasuresTheWidthInThisFrame) {
+  const auto c = testCalibration();
+  const double fx = c.intrinsics.fx, z = 3.0;
+  for (const double width_m : {0.3, 0.5, 0.8}) {  // a side view, a front view, a stride
+    SyntheticPerson p;
+    p.width_m = width_m;
+    p.x_m = 0.2;
+    const StereoFrame f = makeFrame(c, {p}, 0);
+    AppearanceModel m;
+    m.setFrame(f.left, cv::Rect(0, 0, f.left.cols, f.left.rows));
+    const cv::Rect2d truth = personBox(c, p);
+    double left = 0, right = 0;
+    ASSERT_TRUE(m.silhouetteExtent(truth.x + 0.5 * truth.width, truth.y, truth.br().y,
+                                   0.5 * fx * 0.16 / z, 0.5 * fx * 1.1 / z, &left, &right));
+    EXPECT_NEAR(left, truth.x, 4) << width_m;
+    EXPECT_NEAR(right, truth.br().x, 4) << width_m;
+  }
+}
+
+TEST(AppearanceModel, GainUndoesAGlobalDropInBrightness) {
+  const auto c = testCalibration();
+  SyntheticPerson p;
+  p.pants = cv::Scalar(70, 40, 40);  // dark trousers turn grey when dimmed
+  AppearanceModel m;
+  const StereoFrame bright = makeFrame(c, {p}, 0);
+  m.setFrame(bright.left, cv::Rect(0, 0, bright.left.cols, bright.left.rows));
+  m.init(m.describe(personBox(c, p)));
+  cv::Mat dim;
+  bright.left.convertTo(dim, -1, 0.3);
+  const double ratio = AppearanceModel::meanBrightness(bright.left) / AppearanceModel::meanBrightness(dim);
+  EXPECT_NEAR(ratio, 1 / 0.3, 0.2);
+  m.setFrame(dim, cv::Rect(0, 0, dim.cols, dim.rows));
+  const double uncorrected = m.similarity(m.describe(personBox(c, p)));
+  m.setFrame(dim, cv::Rect(0, 0, dim.cols, dim.rows), ratio);
+  const double corrected = m.similarity(m.describe(personBox(c, p)));
+  EXPECT_GT(corrected, 0.9);
+  EXPECT_LT(uncorrected, corrected - 0.2);
+}
+
 }  // namespace
 }  // namespace followsim

@@ -110,5 +110,74 @@ TEST_F(StereoPersonTrackerTest, SameClothesCrosserInFrontDoesNotStealTheTrack) {
   EXPECT_NEAR(e.p_CT.z(), 3.0, 0.3);
 }
 
+// The lights drop to 30 % and come back: every frame is still the target's, and as sure as in
+// full light.
+TEST_F(StereoPersonTrackerTest, KeepsTheTargetThroughSuddenChangesOfLight) {
+  struct Outcome {
+    int seen = 0;
+    double lowest_confidence = 1;
+  };
+  auto run = [&](Tracker& t) {
+    SyntheticPerson p;
+    p.pants = cv::Scalar(70, 40, 40);
+    k = 0;
+    t.init(makeFrame(context.calibration, {p}, k), personBox(context.calibration, p), Odometry{});
+    Outcome o;
+    for (int i = 0; i < 60; ++i) {
+      StereoFrame f = makeFrame(context.calibration, {p}, ++k);
+      if (i >= 15 && i < 40) {
+        f.left.convertTo(f.left, -1, 0.3);
+        f.right.convertTo(f.right, -1, 0.3);
+      }
+      const TargetEstimate e = t.update(f, Odometry{});
+      o.seen += e.seen;
+      o.lowest_confidence = std::min(o.lowest_confidence, e.confidence);
+    }
+    return o;
+  };
+  const Outcome with_gain = run(*tracker);
+  EXPECT_EQ(with_gain.seen, 60);
+  EXPECT_GT(with_gain.lowest_confidence, 0.8);
+  // Without gain control the dimmed target looks less like itself: the test sees the gain work.
+  StereoPersonTrackerParams no_gain;
+  no_gain.max_gain = 1;
+  StereoPersonTracker plain(context, no_gain);
+  const Outcome without = run(plain);
+  EXPECT_LT(without.lowest_confidence, with_gain.lowest_confidence - 0.1)
+      << "with gain " << with_gain.lowest_confidence << ", without " << without.lowest_confidence;
+}
+
+TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetAtAnotherRange) {
+  SyntheticPerson p;  // 3 m
+  start(p);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(step({p}).seen);
+  TargetEstimate e;
+  for (int i = 0; i < 30; ++i) e = step({});
+  ASSERT_EQ(e.state, TrackState::kLost);
+  // Back, twice as far and off to the side: the search looks for people of every size.
+  p.z_m = 6.0;
+  p.x_m = -1.2;
+  int frames = 0;
+  for (; frames < 15 && !step({p}).seen; ++frames) {
+  }
+  EXPECT_LT(frames, 15) << "not re-acquired within 1 s";
+  e = step({p});
+  ASSERT_TRUE(e.seen);
+  EXPECT_NEAR(e.p_CT.z(), 6.0, 0.5);
+  EXPECT_NEAR(e.p_CT.x(), -1.2, 0.2);
+}
+
+TEST_F(StereoPersonTrackerTest, BoxWidthFollowsTheSilhouette) {
+  SyntheticPerson p;  // starts in a front view, 0.5 m wide
+  start(p);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(step({p}).seen);
+  p.width_m = 0.3;  // turns sideways
+  TargetEstimate e;
+  for (int i = 0; i < 3; ++i) e = step({p});
+  ASSERT_TRUE(e.seen);
+  const cv::Rect2d truth = personBox(context.calibration, p);
+  EXPECT_NEAR(e.box.width, truth.width, 8);
+}
+
 }  // namespace
 }  // namespace followsim
