@@ -53,7 +53,8 @@ nlohmann::json boxJson(const cv::Rect2d& b) { return {b.x, b.y, b.width, b.heigh
 TimelineRecorder::TimelineRecorder(const fs::path& file) : file_(file), out_(openOrThrow(file)) {
   out_ << "t,robot_x,robot_y,robot_yaw,target_x,target_y,target_distance,target_visible,"
           "tracker_ran,est_seen,est_state,est_confidence,est_x,est_y,est_w,est_h,est_px,est_py,est_pz,"
-          "cmd_v,cmd_omega,follower_mode,odom_x,odom_y,odom_yaw,nearest_person,contacts\n";
+          "cmd_v,cmd_omega,follower_mode,odom_x,odom_y,odom_yaw,nearest_person,contacts,"
+          "target_in_left,target_box_x,target_box_y,target_box_w,target_box_h\n";
 }
 
 void TimelineRecorder::onTick(const TickView& view) {
@@ -62,13 +63,15 @@ void TimelineRecorder::onTick(const TickView& view) {
   const TargetEstimate& e = r.estimate;
   out_ << fmt::format(
       "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{},{},{:.3f},{:.1f},{:.1f},{:.1f},"
-      "{:.1f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{}\n",
+      "{:.1f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{:.1f},{:.1f},"
+      "{:.1f},{:.1f}\n",
       r.t_s, r.robot_W.x(), r.robot_W.y(), r.robot_W.z(), target.p_W_pelvis.x(),
       target.p_W_pelvis.y(), r.target_distance_m, target.visible_fraction, r.tracker_ran ? 1 : 0,
       e.seen ? 1 : 0, r.tracker_ran ? toString(e.state) : "none", e.confidence, e.box.x, e.box.y,
       e.box.width, e.box.height, e.p_CT.x(), e.p_CT.y(), e.p_CT.z(), r.command.v_mps,
       r.command.omega_radps, r.follower_mode, r.odom.x_m, r.odom.y_m, r.odom.yaw_rad,
-      r.nearest_person_m, r.contacts);
+      r.nearest_person_m, r.contacts, target.in_left ? 1 : 0, target.box_left.x, target.box_left.y,
+      target.box_left.width, target.box_left.height);
   if (!out_) throw OutputError("cannot write " + file_.string() + " (disk full?)");
 }
 
@@ -190,6 +193,78 @@ void SnapshotRecorder::onTick(const TickView& view) {
   auto out = openOrThrow(dir_ / "labels.json");
   out << labels.dump(2) << "\n";
   if (!out) throw OutputError("cannot write " + (dir_ / "labels.json").string());
+}
+
+ThumbnailRecorder::ThumbnailRecorder(const fs::path& dir) : dir_(dir) {
+  // Pictures of an earlier run into the same folder must not pass for this run's.
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir_, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->path().extension() == ".jpg") fs::remove(it->path(), ec);
+}
+
+cv::Mat ThumbnailRecorder::small(const TickView& view) const {
+  const cv::Mat& left = view.frame.left;
+  const double k = static_cast<double>(kWidth) / left.cols;
+  cv::Mat out;
+  cv::resize(left, out, cv::Size(kWidth, std::max(1, static_cast<int>(std::lround(left.rows * k)))), 0, 0,
+             cv::INTER_AREA);
+  auto scaled = [k](const cv::Rect2d& b) { return cv::Rect2d(b.x * k, b.y * k, b.width * k, b.height * k); };
+  const TickRecord& r = view.record;
+  const PersonTruth& target = r.people[r.target];
+  if (target.in_left) cv::rectangle(out, scaled(target.box_left), cv::Scalar(0, 220, 0), 1);
+  if (r.tracker_ran && r.estimate.seen) cv::rectangle(out, scaled(r.estimate.box), cv::Scalar(0, 140, 255), 1);
+  return out;
+}
+
+void ThumbnailRecorder::write(std::int64_t tick, const std::string& reason, const cv::Mat& image) {
+  if (written_ >= kMaxThumbnails || image.empty()) return;
+  if (written_ == 0) prepareOutputDir(dir_);
+  writeImage(dir_ / fmt::format("{:05d}_{}.jpg", tick, reason), image);
+  ++written_;
+}
+
+void ThumbnailRecorder::onTick(const TickView& view) {
+  const TickRecord& r = view.record;
+  if (!r.tracker_ran) return;
+  if (!started_) {
+    started_ = true;
+    first_tick_ = r.index;
+    write(r.index, "start", small(view));
+    seen_ = true;  // a target never seen from the first tick is a loss from there
+  }
+  // One slot stays free for the closest approach, and a loss is only pictured with room for its
+  // reacquisition.
+  const int room = kMaxThumbnails - 1 - written_;
+  if (r.estimate.seen) {
+    if (in_loss_) write(r.index, "reacquired", small(view));
+    in_loss_ = false;
+    unseen_ticks_ = 0;
+    loss_image_.release();
+  } else {
+    if (seen_) {
+      loss_tick_ = r.index;
+      if (room >= 2) loss_image_ = small(view);
+    }
+    if (++unseen_ticks_ == kMinLossTicks && !loss_image_.empty()) {
+      write(loss_tick_, "lost", loss_image_);
+      in_loss_ = true;
+      loss_image_.release();
+    }
+  }
+  seen_ = r.estimate.seen;
+  // A new picture only for a new minimum by kClosestStepM: a slow approach would otherwise scale one
+  // down nearly every tick.
+  if (r.nearest_person_m < closest_m_ - kClosestStepM) {
+    closest_m_ = r.nearest_person_m;
+    closest_tick_ = r.index;
+    closest_image_ = small(view);
+  }
+}
+
+void ThumbnailRecorder::finish() {
+  // Not twice the same picture when the run starts at its closest.
+  if (!(started_ && closest_tick_ == first_tick_)) write(closest_tick_, "closest", closest_image_);
+  closest_image_.release();
 }
 
 ProgressLine::ProgressLine() : enabled_(isatty(STDERR_FILENO) != 0) {}

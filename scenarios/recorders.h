@@ -1,6 +1,8 @@
 #pragma once
 // Observers of the closed loop that write a run's outputs.
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +78,44 @@ class ProgressLine : public RunObserver {
   std::string name_;
   double duration_s_ = 0;
   double started_ = 0;
+};
+
+// Small left-camera JPEGs at key moments of a run, for the regression report: dir/NNNNN_<reason>.jpg
+// (NNNNN the tick index, so the names sort in time order), about 160x120, the target's true box in
+// green and the estimate in orange. Reasons: start (the tracker's first tick), lost (the estimate
+// stops being seen for at least kMinLossTicks ticks; the picture is of its first unseen tick),
+// reacquired (seen again after such a loss) and closest (nearest approach to any person, to within
+// kClosestStepM; written by finish()). At most kMaxThumbnails in all; later losses past the limit are not pictured.
+// Only those ticks are scaled down and encoded, so the run is not slowed.
+class ThumbnailRecorder : public RunObserver {
+ public:
+  static constexpr int kMaxThumbnails = 8;
+  static constexpr int kMinLossTicks = 3;  // shorter gaps (a single dropped frame) are not news
+  static constexpr int kWidth = 160;
+  static constexpr double kClosestStepM = 0.02;
+
+  explicit ThumbnailRecorder(const std::filesystem::path& dir);
+  void onTick(const TickView& view) override;
+  // Writes the closest-approach picture; call once after the run.
+  void finish();
+  int written() const { return written_; }
+
+ private:
+  cv::Mat small(const TickView& view) const;
+  void write(std::int64_t tick, const std::string& reason, const cv::Mat& image);
+
+  std::filesystem::path dir_;
+  int written_ = 0;
+  bool started_ = false;
+  std::int64_t first_tick_ = 0;
+  bool seen_ = false;          // the estimate was seen at the last tick the tracker ran
+  bool in_loss_ = false;       // a written loss waits for its reacquisition
+  int unseen_ticks_ = 0;
+  cv::Mat loss_image_;         // the first unseen tick of the current gap, until it is long enough
+  std::int64_t loss_tick_ = 0;
+  double closest_m_ = HUGE_VAL;
+  cv::Mat closest_image_;
+  std::int64_t closest_tick_ = 0;
 };
 
 // Draws an OpenCV image of the person boxes and the estimate on a copy of the left image.

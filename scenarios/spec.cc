@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "scenarios/sweep.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -654,6 +656,127 @@ void readExpectations(Reader& r, const YAML::Node& n, const std::string& path, E
          {"min_person_distance_min", &s.min_person_distance_min}});
 }
 
+// More runs than this from one file is almost certainly a typo (a product of long lists).
+constexpr std::size_t kMaxSweepRuns = 256;
+
+// A sweep value list: non-empty; read(item, key) returns false for an item it reported.
+template <class F>
+bool readSweepList(Reader& r, const YAML::Node& n, const std::string& path, F&& read) {
+  if (!n.IsSequence()) {
+    r.report(n, path, "expected a list of values to sweep over, got " + describe(n));
+    return false;
+  }
+  if (n.size() == 0) {
+    r.report(n, path, "needs at least one value");
+    return false;
+  }
+  bool ok = true;
+  for (std::size_t i = 0; i < n.size(); ++i) ok = read(n[i], indexKey(path, i)) && ok;
+  return ok;
+}
+
+// Reports the second of two equal values: they would give two runs of the same name.
+template <class T>
+bool distinct(Reader& r, const YAML::Node& list, const std::string& path, const std::vector<T>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (values[i] == values[j]) {
+        r.report(list[i], indexKey(path, i), "the same value as " + indexKey(path, j) + "; each run needs its own");
+        return false;
+      }
+  return true;
+}
+
+void readSweepClothes(Reader& r, const YAML::Node& n, const std::string& path,
+                      const std::vector<PersonConfig>& people, std::vector<SweepAxis>& axes) {
+  if (!r.isMap(n, path)) return;
+  r.checkKeys(n, path, {"person", "shirt", "pants"});
+  std::string person;
+  requiredKey(r, n, "person", path, [&](auto& v, auto k) {
+    auto id = r.string(v, k);
+    if (!id) return;
+    std::vector<std::string> known;
+    for (const auto& p : people) known.push_back(p.id);
+    if (std::find(known.begin(), known.end(), *id) == known.end())
+      r.report(v, k, "no person '" + *id + "' in people (known: " + joinList(known) + ")");
+    else
+      person = *id;
+  });
+  if (!n["shirt"].IsDefined() && !n["pants"].IsDefined()) {
+    r.report(n, path, "needs shirt or pants (a list of [r, g, b] colours)");
+    return;
+  }
+  for (const char* part : {"shirt", "pants"}) {
+    optionalKey(n, part, path, [&](auto& v, auto k) {
+      SweepAxis axis{part, person, {}, {}};
+      const bool ok = readSweepList(r, v, k, [&](const YAML::Node& item, const std::string& ik) {
+        auto rgb = r.numbers(item, ik, 3, "[r, g, b] with each in 0..1", kUnit);
+        if (rgb) axis.colours.emplace_back((*rgb)[0], (*rgb)[1], (*rgb)[2]);
+        return rgb.has_value();
+      });
+      if (!ok || !distinct(r, v, k, axis.colours) || person.empty()) return;
+      for (const auto& a : axes)
+        if (a.param == axis.param && a.person == person) {
+          r.report(v, k, "sweeps the " + axis.param + " of '" + person + "' a second time");
+          return;
+        }
+      axes.push_back(std::move(axis));
+    });
+  }
+}
+
+void readSweep(Reader& r, const YAML::Node& n, const std::string& path,
+               const std::vector<PersonConfig>& people, std::vector<SweepAxis>& axes) {
+  if (!r.isMap(n, path)) return;
+  if (n.size() == 0) {
+    r.report(n, path, "names no parameter to sweep over");
+    return;
+  }
+  r.checkKeys(n, path, {"seed", "speed_scale", "lights", "camera_rate_hz", "latency_ms", "clothes"});
+  // The axes in file order: the first key varies slowest in the expansion.
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) continue;
+    const std::string name = kv.first.Scalar();
+    const YAML::Node& v = kv.second;
+    const std::string k = joinKey(path, name);
+    if (name == "clothes") {
+      if (v.IsSequence()) {
+        for (std::size_t i = 0; i < v.size(); ++i) readSweepClothes(r, v[i], indexKey(k, i), people, axes);
+      } else {
+        readSweepClothes(r, v, k, people, axes);
+      }
+      continue;
+    }
+    const Range* range = name == "speed_scale" || name == "camera_rate_hz" ? &kPositive
+                         : name == "lights" || name == "latency_ms"     ? &kNonNegative
+                         : name == "seed"                               ? &kAny
+                                                                        : nullptr;
+    if (range == nullptr) continue;  // unknown: checkKeys reported it
+    SweepAxis axis{name, "", {}, {}};
+    const bool ok = readSweepList(r, v, k, [&](const YAML::Node& item, const std::string& ik) {
+      if (name == "seed") {
+        auto s = r.unsignedInteger(item, ik);
+        // Axis values are doubles: keep seeds where every integer is exact.
+        if (s && *s > (std::uint64_t{1} << 53)) {
+          r.report(item, ik, "a swept seed must be at most 2^53, got " + item.Scalar());
+          return false;
+        }
+        if (s) axis.values.push_back(static_cast<double>(*s));
+        return s.has_value();
+      }
+      auto x = r.number(item, ik, *range);
+      if (x) axis.values.push_back(*x);
+      return x.has_value();
+    });
+    if (ok && distinct(r, v, k, axis.values)) axes.push_back(std::move(axis));
+  }
+  std::size_t runs = 1;
+  for (const auto& a : axes) runs *= a.size();
+  if (runs > kMaxSweepRuns)
+    r.report(n, path, "expands into " + std::to_string(runs) + " runs; at most " +
+                          std::to_string(kMaxSweepRuns) + " are allowed from one file");
+}
+
 ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   ScenarioSpec spec;
   spec.file = r.file();
@@ -663,7 +786,7 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   }
   if (!r.isMap(root, "")) return spec;
   r.checkKeys(root, "", {"name", "description", "seed", "duration", "settle", "world", "camera",
-                         "robot", "tracker", "controller", "people", "events", "expect"});
+                         "robot", "tracker", "controller", "people", "events", "expect", "sweep"});
 
   requiredKey(r, root, "name", "", [&](auto& v, auto k) {
     if (auto s = r.string(v, k)) {
@@ -719,6 +842,7 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
     readEvents(r, v, k, spec.duration_s, spec.scene.light_events);
   });
   optionalKey(root, "expect", "", [&](auto& v, auto k) { readExpectations(r, v, k, spec.expect); });
+  optionalKey(root, "sweep", "", [&](auto& v, auto k) { readSweep(r, v, k, spec.scene.people, spec.sweep); });
   return spec;
 }
 
@@ -732,8 +856,8 @@ ScenarioError::ScenarioError(std::vector<std::string> problems)
       }()),
       problems_(std::move(problems)) {}
 
-ScenarioSpec parseScenario(const std::string& yaml_text,
-                           const std::string& file_name_for_messages) {
+ScenarioSpec parseScenarioAsWritten(const std::string& yaml_text,
+                                    const std::string& file_name_for_messages) {
   Reader r(file_name_for_messages);
   YAML::Node root;
   try {
@@ -753,7 +877,16 @@ ScenarioSpec parseScenario(const std::string& yaml_text,
   return spec;
 }
 
+ScenarioSpec parseScenario(const std::string& yaml_text,
+                           const std::string& file_name_for_messages) {
+  return firstVariant(parseScenarioAsWritten(yaml_text, file_name_for_messages));
+}
+
 ScenarioSpec loadScenario(const std::filesystem::path& file) {
+  return firstVariant(loadScenarioAsWritten(file));
+}
+
+ScenarioSpec loadScenarioAsWritten(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw ScenarioError({file.string() + ": cannot open scenario file (" +
@@ -761,7 +894,7 @@ ScenarioSpec loadScenario(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError({file.string() + ": cannot read scenario file"});
-  ScenarioSpec spec = parseScenario(text.str(), file.string());
+  ScenarioSpec spec = parseScenarioAsWritten(text.str(), file.string());
   spec.file = file;
   return spec;
 }

@@ -26,6 +26,15 @@
 //               {turn: deg, rate_dps: > 0} | {squat: s > 0}]}
 //   events: [{at: s in [0, duration], lights: {intensity: >= 0}}]
 //   expect: {following: {...}, tracking: {...}, safety: {...}}  (see Expectations)
+//   sweep: {seed: [uint, ...], speed_scale: [> 0, ...], lights: [>= 0, ...],
+//           camera_rate_hz: [> 0, ...], latency_ms: [>= 0, ...],
+//           clothes: {person: <id>, shirt: [[r, g, b], ...], pants: [[r, g, b], ...]}
+//                    (or a list of such maps, one per person)}
+//     Optional. Each key lists the values one parameter takes (non-empty, no value twice); the
+//     file expands into the cartesian product of the lists, one run each (scenarios/sweep.h).
+//     speed_scale multiplies the speed of every `to:` step of every person; lights adds a light
+//     event at t = 0 with that intensity; shirt/pants recolour that one person only (people
+//     wearing `same_as` it keep the file's colours).
 //
 // robot.max_speed is also the controller's max_speed unless controller.max_speed is given.
 
@@ -75,6 +84,16 @@ struct Expectations {
   SafetyExpectations safety;
 };
 
+// One key of a `sweep:` block and the values it takes, in file order. shirt and pants are one
+// axis each (so they combine as a cartesian product too).
+struct SweepAxis {
+  std::string param;     // seed | speed_scale | lights | camera_rate_hz | latency_ms | shirt | pants
+  std::string person;    // shirt, pants: whose clothes
+  std::vector<double> values;            // the numeric parameters
+  std::vector<Eigen::Vector3d> colours;  // shirt, pants
+  std::size_t size() const { return param == "shirt" || param == "pants" ? colours.size() : values.size(); }
+};
+
 // One scenario as read from its file.
 struct ScenarioSpec {
   std::string name;
@@ -86,6 +105,12 @@ struct ScenarioSpec {
   TrackerSpec tracker;
   FollowerParams controller;
   Expectations expect;
+  // The file's sweep: block, empty without one. Kept in every expanded variant too, so a tool
+  // holding one variant can still list the others.
+  std::vector<SweepAxis> sweep;
+  // Which variant of a sweep this spec is: the run-name part after '@' ("seed=2,speed_scale=1.2");
+  // empty for a file without sweep: and for a sweep file's base (loadScenarioAsWritten).
+  std::string variant;
 };
 
 // Every problem found in a scenario file, one per line, each "file:line:column: key 'k': what".
@@ -99,10 +124,16 @@ class ScenarioError : public std::runtime_error {
 };
 
 // Reads and validates a scenario file. Throws ScenarioError listing every problem, or naming the
-// path when the file cannot be read.
+// path when the file cannot be read. For a sweep file this is its first variant (so every tool that
+// takes one scenario works on it); scenarios/sweep.h gives all of them.
 ScenarioSpec loadScenario(const std::filesystem::path& file);
 // Same, from YAML text; file_name_for_messages prefixes every message and becomes spec.file.
 ScenarioSpec parseScenario(const std::string& yaml_text, const std::string& file_name_for_messages);
+// The file as written: a sweep file's values outside sweep:, with spec.sweep holding the axes, not
+// applied. This is what expandSweep() expands.
+ScenarioSpec loadScenarioAsWritten(const std::filesystem::path& file);
+ScenarioSpec parseScenarioAsWritten(const std::string& yaml_text,
+                                    const std::string& file_name_for_messages);
 
 // The folder holding the repository's scenario files: $FOLLOWSIM_SCENARIOS_DIR when set and not
 // empty, else the source tree's scenarios/ folder as configured at build time.

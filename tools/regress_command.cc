@@ -191,7 +191,8 @@ void registerRegress(CLI::App& app) {
   cmd->footer("Exit status: 0 every run passed, 1 an expectation failed or (with --compare) a metric regressed, "
               "2 a run crashed, timed out or did not load.");
   cmd->add_option("paths", args->paths, "scenario files and folders (searched recursively for *.yaml); "
-                                        "default: the repository's scenarios folder");
+                                        "default: the repository's scenarios folder. A sweep file gives one "
+                                        "run per variant, named <stem>@<param>=<value>,...");
   cmd->add_option("-j,--jobs", args->jobs, "runs at a time")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--tracker", args->tracker, "override every scenario's tracker");
   cmd->add_option("--out", args->out, "output folder: summary.json, report.html, one folder per run")

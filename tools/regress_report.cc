@@ -283,6 +283,35 @@ std::string image(const fs::path& png, const std::string& alt) {
   return "<img alt=\"" + html(alt) + "\" src=\"data:image/png;base64," + base64(bytes) + "\"/>\n";
 }
 
+// The run's thumbs/NNNNN_<reason>.jpg (scenarios/recorders.h ThumbnailRecorder) in time order, each
+// captioned with its reason and time (the tick's row in timeline.csv).
+std::string thumbStrip(const fs::path& dir, const Timeline& tl) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->path().extension() == ".jpg") files.push_back(it->path());
+  if (files.empty()) return "";
+  std::sort(files.begin(), files.end());
+  std::string s = "<div class=\"thumbs\">\n";
+  for (const fs::path& f : files) {
+    const std::string stem = f.stem().string();
+    const size_t cut = stem.find('_');
+    const std::string reason = cut == std::string::npos ? stem : stem.substr(cut + 1);
+    std::string when;
+    try {
+      const size_t tick = std::stoul(stem.substr(0, cut));
+      if (tick < tl.t.size()) when = fmt::format(", {:.1f} s", tl.t[tick]);
+    } catch (const std::exception&) {
+    }
+    const std::string bytes = readBytes(f);
+    if (bytes.empty()) continue;
+    s += fmt::format("<figure><img alt=\"{0}{1}\" src=\"data:image/jpeg;base64,{2}\"/><figcaption>{0}{1}</figcaption>"
+                     "</figure>\n",
+                     html(reason), when, base64(bytes));
+  }
+  return s + "</div>\n";
+}
+
 const char* kStyle = R"(body{font-family:system-ui,sans-serif;margin:1.5em;color:#222}
 table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}
 td:first-child,th:first-child{text-align:left}.pass{color:#1a7f1a;font-weight:bold}
@@ -290,7 +319,9 @@ td:first-child,th:first-child{text-align:left}.pass{color:#1a7f1a;font-weight:bo
 section{border-top:2px solid #ddd;margin-top:1.5em}.plots{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}
 .plots img{max-width:360px;border:1px solid #ddd}.note{color:#888}.small{font-size:10px;fill:#666}
 .tick{font-size:11px;fill:#444}pre{background:#f4f4f4;padding:.5em;overflow-x:auto;max-height:20em}
-.legend span{margin-right:1em}.sw{display:inline-block;width:12px;height:12px;vertical-align:middle;margin-right:4px}
+.legend span{margin-right:1em}tr.group td{background:#eef;font-weight:bold}.variant{padding-left:1.5em}
+.thumbs{display:flex;flex-wrap:wrap;gap:6px;margin:.5em 0}.thumbs figure{margin:0;font-size:11px;color:#444}
+.thumbs img{display:block;border:1px solid #ccc}.sw{display:inline-block;width:12px;height:12px;vertical-align:middle;margin-right:4px}
 )";
 
 }  // namespace
@@ -320,14 +351,26 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
   h += "<table><tr><th>scenario</th><th>result</th><th>mean distance m</th><th>RMS error m</th><th>precision@50px</th>"
        "<th>success@0.5</th><th>id switches</th><th>longest loss s</th><th>collisions</th>";
   h += compared ? "<th>regressed</th></tr>\n" : "</tr>\n";
-  for (const RunOutcome& r : summary.runs) {
+  for (size_t i = 0; i < summary.runs.size(); ++i) {
+    const RunOutcome& r = summary.runs[i];
     const json& m = r.metrics;
-    h += fmt::format("<tr><td><a href=\"#{0}\">{0}</a></td><td class=\"{1}\">{2}</td><td>{3}</td><td>{4}</td><td>{5}</td>"
+    // A sweep's runs under one header row: the file, and how many of its runs passed.
+    if (const auto [begin, end] = sweepGroup(summary, i); begin == i && !r.variant.empty()) {
+      int passed = 0;
+      for (size_t k = begin; k < end; ++k) passed += summary.runs[k].passed() ? 1 : 0;
+      h += fmt::format("<tr class=\"group\"><td colspan=\"{}\">{} (sweep): <span class=\"{}\">{} of {} passed</span>"
+                       "</td></tr>\n",
+                       compared ? 10 : 9, html(r.scenario_file), passed == static_cast<int>(end - begin) ? "pass" : "fail",
+                       passed, end - begin);
+    }
+    const std::string label = r.variant.empty() ? html(r.name) : "<span class=\"variant\">" + html(r.variant) + "</span>";
+    h += fmt::format("<tr><td><a href=\"#{0}\">{10}</a></td><td class=\"{1}\">{2}</td><td>{3}</td><td>{4}</td><td>{5}</td>"
                      "<td>{6}</td><td>{7}</td><td>{8}</td><td>{9}</td></tr>\n",
                      html(r.name), statusClass(r), toString(r.status), cell(m, "following", "mean_distance_m", "{:.2f}"),
                      cell(m, "following", "rms_error_m", "{:.3f}"), cell(m, "tracking", "precision_50px", "{:.3f}"),
                      cell(m, "tracking", "success_50", "{:.3f}"), cell(m, "tracking", "id_switches", "{:.0f}"),
-                     cell(m, "tracking", "longest_loss_s", "{:.2f}"), cell(m, "safety", "collisions", "{:.0f}"));
+                     cell(m, "tracking", "longest_loss_s", "{:.2f}"), cell(m, "safety", "collisions", "{:.0f}"),
+                     label);
     if (compared) {
       h.resize(h.size() - std::string("</tr>\n").size());
       h += r.regressions.empty() ? std::string("<td>0</td></tr>\n")
@@ -340,6 +383,12 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
     const fs::path dir = out_dir / r.name;
     h += fmt::format("<section id=\"{0}\"><h2>{0} <span class=\"{1}\">{2}</span></h2>\n<p>{3}</p>\n", html(r.name),
                      statusClass(r), toString(r.status), html(r.scenario_file));
+    if (!r.variant.empty()) {
+      // From the variant's name rather than the sweep object: the name keeps the file's order.
+      std::string values;
+      for (char c : r.variant) values += c == ',' ? std::string(", ") : c == '=' ? std::string(" = ") : std::string(1, c);
+      h += "<p>sweep parameters: " + html(values) + "</p>\n";
+    }
     if (r.status == RunStatus::kFailed) {
       h += "<ul>\n";
       for (const json& e : r.expectations)
@@ -368,7 +417,7 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
          "<span><i class=\"sw\" style=\"background:#999\"></i>target fully occluded</span>"
          "<span>○ start, ■ end</span></p>\n";
     h += "<div class=\"plots\">\n" + distancePlot(tl, r.follow_distance_m, r.settle_s, losses, occlusions) +
-         mapPlot(tl, losses, occlusions) + "</div>\n<div class=\"plots\">\n" +
+         mapPlot(tl, losses, occlusions) + "</div>\n" + thumbStrip(dir / "thumbs", tl) + "<div class=\"plots\">\n" +
          image(dir / "precision.png", r.name + " precision") + image(dir / "success.png", r.name + " success") +
          "</div>\n";
     h += fmt::format("<p><a href=\"{0}/log.txt\">log</a> · <a href=\"{0}/metrics.json\">metrics.json</a> · "

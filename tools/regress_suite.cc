@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "scenarios/spec.h"
+#include "scenarios/sweep.h"
 
 namespace followsim::tools {
 
@@ -48,7 +49,17 @@ std::vector<RunJob> expandRunList(const std::vector<std::string>& paths) {
     std::string name = f.stem().string();
     for (int k = 2; names.count(name); ++k) name = fmt::format("{}_{}", f.stem().string(), k);
     names.insert(name);
-    jobs.push_back({static_cast<int>(jobs.size()), name, f});
+    std::vector<SweepVariant> variants;
+    try {
+      variants = expandSweep(loadScenarioAsWritten(f), name);
+    } catch (const std::exception&) {
+    }
+    if (variants.empty() || variants.front().suffix.empty()) {  // a plain file, or one that does not load: its run says why
+      jobs.push_back({static_cast<int>(jobs.size()), name, f, "", nullptr});
+      continue;
+    }
+    for (const SweepVariant& v : variants)
+      jobs.push_back({static_cast<int>(jobs.size()), v.name, f, v.suffix, v.params});
   }
   return jobs;
 }
@@ -135,6 +146,10 @@ std::string lastLogLine(const fs::path& log) {
 pid_t startRun(const RunJob& job, const PoolOptions& options, std::string& why) {
   const fs::path dir = options.out_dir / job.name;
   std::vector<std::string> args = {"followsim", "run", job.scenario.string(), "--out", dir.string()};
+  if (!job.variant.empty()) {
+    args.push_back("--variant");
+    args.push_back(job.variant);
+  }
   if (!options.tracker.empty()) {
     args.push_back("--tracker");
     args.push_back(options.tracker);
@@ -218,6 +233,8 @@ std::vector<RunOutcome> runJobs(const std::vector<RunJob>& jobs, const PoolOptio
     o.index = jobs[i].index;
     o.name = jobs[i].name;
     o.scenario_file = jobs[i].scenario.string();
+    o.variant = jobs[i].variant;
+    o.sweep = jobs[i].sweep;
     double duration_s = 0;
     // A scenario that does not load still runs, so its log says why.
     try {

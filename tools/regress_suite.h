@@ -4,6 +4,7 @@
 // context, so parallel regressions use processes).
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -14,12 +15,17 @@ namespace followsim::tools {
 // One entry of the run list.
 struct RunJob {
   int index = 0;                  // position in the expanded, unsharded list
-  std::string name;               // unique run name (the file's stem, "_2", "_3"... on a clash)
+  std::string name;               // unique run name (the file's stem, "_2", "_3"... on a clash;
+                                  // a sweep's runs "<that>@<variant>", scenarios/sweep.h)
   std::filesystem::path scenario; // the scenario file
+  std::string variant;            // a sweep file's variant (passed as run --variant); empty otherwise
+  nlohmann::json sweep;           // that variant's parameter values; null otherwise
 };
 
 // Expands files and folders (folders recursively, their *.yaml and *.yml files) into a run list
-// sorted by path, duplicates removed. A file given by name is taken whatever its extension.
+// sorted by path, duplicates removed. A file given by name is taken whatever its extension. A sweep
+// file gives one run per variant, in expansion order, next to each other; a file that does not
+// load gives one run (which fails, its log saying why).
 // Throws std::invalid_argument naming a path that does not exist, or when nothing is found.
 std::vector<RunJob> expandRunList(const std::vector<std::string>& paths);
 
@@ -46,7 +52,7 @@ struct PoolOptions {
   bool progress = false;            // draw a progress line on stderr
 };
 
-// Runs every job as `executable run SCENARIO --out out_dir/<name> [--tracker T]` with stdout and
+// Runs every job as `executable run SCENARIO --out out_dir/<name> [--variant V] [--tracker T]` with stdout and
 // stderr in out_dir/<name>/log.txt, options.jobs at a time; kills a run that exceeds its time limit.
 // Returns one outcome per job, in job order; a run that fails to start, crashes or times out is
 // an outcome, not an exception. Throws std::runtime_error when a run folder cannot be created.

@@ -141,6 +141,8 @@ json toJson(const Summary& s) {
     runs.push_back({{"index", r.index},
                     {"name", r.name},
                     {"scenario_file", r.scenario_file},
+                    {"variant", r.variant.empty() ? json(nullptr) : json(r.variant)},
+                    {"sweep", r.sweep},
                     {"status", toString(r.status)},
                     {"passed", r.passed()},
                     {"exit_code", r.exit_code},
@@ -202,6 +204,8 @@ Summary summaryFromJson(const json& j, const std::string& source) {
       o.index = r.at("index").get<int>();
       o.name = r.at("name").get<std::string>();
       o.scenario_file = r.at("scenario_file").get<std::string>();
+      if (r.contains("variant") && r["variant"].is_string()) o.variant = r["variant"].get<std::string>();
+      o.sweep = r.value("sweep", json(nullptr));
       o.status = runStatusFromString(r.at("status").get<std::string>());
       o.exit_code = r.at("exit_code").get<int>();
       o.signal = r.value("signal", 0);
@@ -273,6 +277,16 @@ std::string logTail(const fs::path& file, int lines) {
   return out;
 }
 
+std::pair<size_t, size_t> sweepGroup(const Summary& s, size_t i) {
+  auto same = [&](size_t a, size_t b) {
+    return !s.runs[a].variant.empty() && !s.runs[b].variant.empty() && s.runs[a].scenario_file == s.runs[b].scenario_file;
+  };
+  size_t begin = i, end = i + 1;
+  while (begin > 0 && same(begin - 1, i)) --begin;
+  while (end < s.runs.size() && same(end, i)) ++end;
+  return {begin, end};
+}
+
 std::string formatTable(const Summary& s, const fs::path& out_dir) {
   struct Column {
     std::string title;
@@ -285,7 +299,8 @@ std::string formatTable(const Summary& s, const fs::path& out_dir) {
   std::vector<std::vector<std::string>> rows;
   for (const RunOutcome& r : s.runs) {
     const json& m = r.metrics;
-    rows.push_back({r.name, r.passed() ? "PASS" : (r.status == RunStatus::kFailed ? "FAIL" : toUpper(toString(r.status))),
+    // A sweep's runs sit under their group's header: their parameter values say which is which.
+    rows.push_back({r.variant.empty() ? r.name : "  " + r.variant, r.passed() ? "PASS" : (r.status == RunStatus::kFailed ? "FAIL" : toUpper(toString(r.status))),
                     fixed(metric(m, "following", "mean_distance_m"), 2), fixed(metric(m, "following", "rms_error_m"), 3),
                     fixed(metric(m, "tracking", "precision_50px"), 3), fixed(metric(m, "tracking", "success_50"), 3),
                     integer(metric(m, "tracking", "id_switches")), fixed(metric(m, "tracking", "longest_loss_s"), 2),
@@ -318,6 +333,11 @@ std::string formatTable(const Summary& s, const fs::path& out_dir) {
   out += std::string(total + 2 * (width.size() - 1), '-') + "\n";
   for (size_t i = 0; i < s.runs.size(); ++i) {
     const RunOutcome& r = s.runs[i];
+    if (const auto [begin, end] = sweepGroup(s, i); begin == i && !r.variant.empty()) {
+      int passed = 0;
+      for (size_t k = begin; k < end; ++k) passed += s.runs[k].passed() ? 1 : 0;
+      out += fmt::format("{} (sweep): {} of {} passed\n", r.scenario_file, passed, end - begin);
+    }
     out += line(rows[i]);
     if (r.status == RunStatus::kFailed) {
       for (const json& e : failedExpectations(r)) out += "    FAIL " + describeExpectation(e) + "\n";
@@ -347,7 +367,10 @@ std::string junitXml(const Summary& s, const fs::path& out_dir) {
   double time = 0;
   for (const RunOutcome& r : s.runs) {
     time += r.wall_s;
-    cases += fmt::format("    <testcase classname=\"followsim.regress\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"",
+    // A sweep's runs share a class, so CI pages group them as the report does.
+    const std::string classname =
+        r.variant.empty() ? "followsim.regress" : "followsim.regress." + fs::path(r.scenario_file).stem().string();
+    cases += fmt::format("    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" time=\"{:.3f}\"", xmlEscape(classname),
                          xmlEscape(r.name), xmlEscape(r.scenario_file), r.wall_s);
     if (r.passed()) {
       cases += "/>\n";

@@ -4,12 +4,15 @@
 //
 // Layout of a regression's output folder DIR: DIR/summary.json, DIR/report.html, and one folder
 // per run, DIR/<run name>/, holding what `followsim run` wrote there (metrics.json, timeline.csv,
-// cost.json, precision.png, success.png) and log.txt (the run's stdout and stderr).
+// cost.json, precision.png, success.png, thumbs/*.jpg) and log.txt (the run's stdout and stderr).
+// A sweep file's runs are named "<stem>@<variant>" (scenarios/sweep.h) and carry their variant and
+// parameter values.
 
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace followsim::tools {
@@ -39,6 +42,8 @@ struct RunOutcome {
   int index = 0;              // position in the expanded, unsharded run list (the merge order)
   std::string name;           // unique run name: its folder under the output folder
   std::string scenario_file;  // the scenario file, as found when the paths were expanded
+  std::string variant;        // a sweep's variant ("seed=2,speed_scale=1.2"); empty for a plain file
+  nlohmann::json sweep;       // that variant's parameter values {"seed": 2, ...}; null for a plain file
   RunStatus status = RunStatus::kError;
   int exit_code = -1;         // the process's exit status; -1 when it was killed by a signal
   int signal = 0;             // the signal that ended it, 0 when it exited
@@ -96,12 +101,19 @@ void writeSummary(const Summary& summary, const std::filesystem::path& file);
 // the file is missing or malformed (outcome unchanged).
 bool readRunMetrics(const std::filesystem::path& run_dir, RunOutcome& outcome);
 
+// The runs of one sweep file stand next to each other in the run list; this is the run index range
+// [begin, end) of the group run i belongs to (just i alone for a plain file's run).
+std::pair<size_t, size_t> sweepGroup(const Summary& summary, size_t i);
+
 // The terminal table: one row per run with its key metrics, and under a failed run one line per
-// failed expectation (value and bound), or why it did not finish and its log's last lines.
+// failed expectation (value and bound), or why it did not finish and its log's last lines. A
+// sweep's runs come under a header line naming the file and how many of them passed, each row
+// named by its parameter values.
 // `out_dir` locates the logs.
 std::string formatTable(const Summary& summary, const std::filesystem::path& out_dir);
 
-// JUnit XML: one testcase per run; a failed expectation is a <failure> listing every failed one,
+// JUnit XML: one testcase per run (classname followsim.regress, or followsim.regress.<stem> for the
+// runs of sweep file <stem>.yaml); a failed expectation is a <failure> listing every failed one,
 // a crash, timeout or bad input an <error> with the log's tail. `out_dir` locates the logs.
 std::string junitXml(const Summary& summary, const std::filesystem::path& out_dir);
 

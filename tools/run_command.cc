@@ -9,6 +9,7 @@
 #include "scenarios/recorders.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
+#include "scenarios/sweep.h"
 #include "tools/commands.h"
 
 namespace followsim::tools {
@@ -22,6 +23,9 @@ struct RunArgs {
   std::string out;
   long long seed = -1;
   bool video = false;
+  std::string variant;         // of a sweep file: name, suffix after '@', or index
+  bool list_variants = false;
+  bool no_thumbnails = false;
 };
 
 void writeJson(const nlohmann::json& j, const std::filesystem::path& file) {
@@ -35,7 +39,19 @@ std::string fmtOr(double v, const char* f, const char* none = "n/a") {
 }
 
 int runScenario(const RunArgs& args) {
-  const ScenarioSpec spec = loadScenario(args.scenario);
+  const std::vector<SweepVariant> variants = loadScenarioRuns(args.scenario);
+  if (args.list_variants) {
+    for (size_t i = 0; i < variants.size(); ++i) std::cout << fmt::format("{} {}\n", i, variants[i].name);
+    return kExitOk;
+  }
+  const SweepVariant& chosen = args.variant.empty() ? variants.front() : findVariant(variants, args.variant);
+  // A sweep file run without --variant runs its first variant, as loadScenario reads it; say so,
+  // so nobody takes one run for the whole sweep.
+  if (args.variant.empty() && variants.size() > 1)
+    std::cerr << fmt::format("note: {} is a sweep of {} runs; running the first, {} (pick one with --variant, "
+                             "list them with --list-variants, run them all with followsim regress)\n",
+                             args.scenario, variants.size(), chosen.name);
+  const ScenarioSpec& spec = chosen.spec;
   RunOptions options;
   options.tracker = args.tracker;
   if (args.seed >= 0) options.seed = static_cast<std::uint64_t>(args.seed);
@@ -46,14 +62,20 @@ int runScenario(const RunArgs& args) {
   TimelineRecorder timeline(out / "timeline.csv");
   ProgressLine progress;
   std::unique_ptr<VideoRecorder> video;
+  std::unique_ptr<ThumbnailRecorder> thumbs;
   runner.addObserver(timeline);
   runner.addObserver(progress);
+  if (!args.no_thumbnails) {
+    thumbs = std::make_unique<ThumbnailRecorder>(out / "thumbs");
+    runner.addObserver(*thumbs);
+  }
   if (args.video) {
     video = std::make_unique<VideoRecorder>(out / "video.mp4");
     runner.addObserver(*video);
   }
   const RunResult result = runner.run();
   progress.finish();
+  if (thumbs) thumbs->finish();
 
   const Metrics metrics = computeMetrics(result.ticks, result.spec);
   const auto checks = evaluate(metrics, result.spec.expect);
@@ -61,6 +83,10 @@ int runScenario(const RunArgs& args) {
   j["scenario"] = result.spec.name;
   j["tracker"] = result.spec.tracker.type;
   j["seed"] = result.spec.scene.seed;
+  if (!chosen.suffix.empty()) {
+    j["variant"] = chosen.suffix;
+    j["sweep"] = chosen.params;
+  }
   j["metrics"] = toJson(metrics);
   j["expectations"] = toJson(checks);
   bool passed = true;
@@ -115,10 +141,19 @@ void registerRun(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run one scenario headless; write metrics.json, cost.json, timeline.csv");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
+  cmd->footer("A sweep file (one with a sweep: block) stands for several runs. Without --variant, run runs the "
+              "first of them and says so on stderr; --list-variants prints them all (index and name); "
+              "followsim regress runs every one.");
   cmd->add_option("--tracker", args->tracker, "override the scenario's tracker (oracle = ground truth)");
   cmd->add_option("--out", args->out, "output folder (default runs/<scenario name>)");
   cmd->add_option("--seed", args->seed, "override the scenario's seed");
   cmd->add_flag("--video", args->video, "also write video.mp4 with the estimate and ground truth drawn");
+  cmd->add_option("--variant", args->variant,
+                  "of a sweep file, the run to make: its name (stem@seed=2,...), the part after '@', or its index");
+  cmd->add_flag("--list-variants", args->list_variants, "print the runs a sweep file expands into, and exit");
+  cmd->add_flag("--no-thumbnails", args->no_thumbnails,
+                "do not write thumbs/*.jpg (small left images at the start, target losses and reacquisitions, "
+                "and the closest approach)");
   cmd->callback([args] { guarded([args] { return runScenario(*args); }); });
 }
 

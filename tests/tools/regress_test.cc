@@ -9,8 +9,11 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
 #include <sstream>
 #include <string>
 
@@ -269,6 +272,141 @@ TEST_F(Regress, BadShardAndMissingPathAreBadInput) {
   const Result r = runFollowsim("regress " + (dir_ / "nope").string() + " --list");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nope"), std::string::npos) << r.output;
+}
+
+// The short oracle scenario swept over 2 seeds x 2 walking speeds: four runs from one file.
+std::string sweepScenario(const std::string& name) {
+  return scenario(name, kPass) + "sweep:\n  seed: [1, 2]\n  speed_scale: [0.5, 1.5]\n";
+}
+
+const char* const kWalkVariants[] = {"walk@seed=1,speed_scale=0.5", "walk@seed=1,speed_scale=1.5",
+                                     "walk@seed=2,speed_scale=0.5", "walk@seed=2,speed_scale=1.5"};
+
+class RegressSweep : public Regress {};
+
+TEST_F(RegressSweep, SweepFileGivesOneRunPerVariantWithItsParameters) {
+  write("a.yaml", scenario("a", kPass));
+  write("walk.yaml", sweepScenario("walk"));
+  const fs::path junit = dir_ / "junit.xml";
+  const Result r = runFollowsim("regress " + suite() + " -j 2 --out " + out("o") + " --junit " + junit.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(count(readFile(junit), "<testcase classname=\"followsim.regress.walk\" name=\"walk@"), 4u) << readFile(junit);
+  const json s = readJson(dir_ / "o" / "summary.json");
+  ASSERT_EQ(s.at("runs").size(), 5u) << s.dump(2);
+  EXPECT_EQ(s["total_runs"], 5);
+  EXPECT_EQ(s["runs"][0]["name"], "a");
+  EXPECT_TRUE(s["runs"][0]["sweep"].is_null());
+  for (int i = 0; i < 4; ++i) {
+    const json& run = s["runs"][i + 1];
+    EXPECT_EQ(run["name"], kWalkVariants[i]);
+    EXPECT_EQ(run["status"], "passed");
+    EXPECT_EQ(run["variant"], std::string(kWalkVariants[i]).substr(5));
+    EXPECT_EQ(run["sweep"], json({{"seed", i < 2 ? 1 : 2}, {"speed_scale", i % 2 ? 1.5 : 0.5}})) << run.dump(2);
+    // The child run got the variant: its own metrics.json says which, under the run's own folder.
+    const json m = readJson(dir_ / "o" / kWalkVariants[i] / "metrics.json");
+    EXPECT_EQ(m["scenario"], kWalkVariants[i]);
+    EXPECT_EQ(m["seed"], i < 2 ? 1 : 2);
+    EXPECT_EQ(m["sweep"], run["sweep"]);
+  }
+  // The target walking three times as fast leaves the robot further behind.
+  EXPECT_GT(s["runs"][2]["metrics"]["following"]["mean_distance_m"].get<double>(),
+            s["runs"][1]["metrics"]["following"]["mean_distance_m"].get<double>() + 0.1);
+  // Grouped in the table and the report, with a pass count per sweep and the values per row.
+  EXPECT_NE(r.output.find("walk.yaml (sweep): 4 of 4 passed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n  seed=2,speed_scale=0.5 "), std::string::npos) << r.output;
+  const std::string report = readFile(dir_ / "o" / "report.html");
+  EXPECT_EQ(count(report, "<tr class=\"group\">"), 1u);
+  EXPECT_NE(report.find("4 of 4 passed"), std::string::npos);
+  EXPECT_NE(report.find("sweep parameters: seed = 2, speed_scale = 1.5"), std::string::npos);
+  EXPECT_NE(report.find("<span class=\"variant\">seed=1,speed_scale=0.5</span>"), std::string::npos);
+  EXPECT_EQ(count(report, "<section id="), 5u);
+}
+
+TEST_F(RegressSweep, ShardsOverASweepFileHoldEveryVariantOnce) {
+  write("a.yaml", scenario("a", kPass));
+  write("walk.yaml", sweepScenario("walk"));
+  write("z.yaml", scenario("z", kPass));
+  const Result all = runFollowsim("regress " + suite() + " --list");
+  ASSERT_EQ(all.exit_code, 0) << all.output;
+  const std::string s = suite();
+  std::string expected = "0 a " + s + "/a.yaml\n";
+  for (int i = 0; i < 4; ++i) expected += std::to_string(i + 1) + " " + kWalkVariants[i] + " " + s + "/walk.yaml\n";
+  expected += "5 z " + s + "/z.yaml\n";
+  EXPECT_EQ(all.output, expected);
+  std::multiset<std::string> seen;
+  for (int shard = 0; shard < 4; ++shard) {
+    const Result r = runFollowsim("regress " + suite() + " --list --shard " + std::to_string(shard) + "/4");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::istringstream lines(r.output);
+    for (std::string line; std::getline(lines, line);) seen.insert(line);
+  }
+  std::multiset<std::string> want;
+  std::istringstream lines(expected);
+  for (std::string line; std::getline(lines, line);) want.insert(line);
+  EXPECT_EQ(seen, want) << "every run of the expanded list in exactly one shard";
+}
+
+TEST_F(RegressSweep, RunOnASweepFileRunsTheVariantAsked) {
+  const fs::path file = write("walk.yaml", sweepScenario("walk"));
+  const Result list = runFollowsim("run " + file.string() + " --list-variants");
+  ASSERT_EQ(list.exit_code, 0) << list.output;
+  std::string expected;
+  for (int i = 0; i < 4; ++i) expected += std::to_string(i) + " " + kWalkVariants[i] + "\n";
+  EXPECT_EQ(list.output, expected);
+
+  const Result picked = runFollowsim("run " + file.string() + " --variant seed=2,speed_scale=0.5 --out " + out("o"));
+  ASSERT_EQ(picked.exit_code, 0) << picked.output;
+  EXPECT_EQ(picked.output.find("note:"), std::string::npos) << picked.output;
+  const json m = readJson(dir_ / "o" / "metrics.json");
+  EXPECT_EQ(m["scenario"], "walk@seed=2,speed_scale=0.5");
+  EXPECT_EQ(m["seed"], 2);
+  EXPECT_EQ(m["sweep"], json({{"seed", 2}, {"speed_scale", 0.5}}));
+
+  // By full name and by index too; a name that is not there lists those that are.
+  const Result by_index = runFollowsim("run " + file.string() + " --variant 3 --out " + out("o3"));
+  ASSERT_EQ(by_index.exit_code, 0) << by_index.output;
+  EXPECT_EQ(readJson(dir_ / "o3" / "metrics.json")["scenario"], kWalkVariants[3]);
+  const Result bad = runFollowsim("run " + file.string() + " --variant seed=9 --out " + out("o4"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("no variant 'seed=9'"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("1 seed=1,speed_scale=1.5"), std::string::npos) << bad.output;
+
+  // Without --variant: the first, and a note saying so.
+  const Result first = runFollowsim("run " + file.string() + " --out " + out("o1"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_NE(first.output.find("is a sweep of 4 runs; running the first, walk@seed=1,speed_scale=0.5"),
+            std::string::npos)
+      << first.output;
+  EXPECT_EQ(readJson(dir_ / "o1" / "metrics.json")["scenario"], kWalkVariants[0]);
+}
+
+class RegressThumbnails : public Regress {};
+
+// The oracle loses the target while the pillar hides it: the report shows that moment, and the
+// reacquisition, as embedded JPEG thumbnails next to the start and the closest approach.
+TEST_F(RegressThumbnails, ReportShowsTheTargetLostBehindThePillar) {
+  const fs::path pillar = fs::path(FOLLOWSIM_SOURCE_DIR) / "scenarios" / "hall_pillar_occlusion.yaml";
+  const Result r = runFollowsim("regress " + pillar.string() + " --out " + out("o"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> thumbs;
+  for (const auto& e : fs::directory_iterator(dir_ / "o" / "hall_pillar_occlusion" / "thumbs"))
+    thumbs.push_back(e.path().filename().string());
+  std::sort(thumbs.begin(), thumbs.end());
+  auto with = [&](const std::string& reason) {
+    return std::count_if(thumbs.begin(), thumbs.end(),
+                         [&](const std::string& f) { return f.ends_with("_" + reason + ".jpg"); });
+  };
+  ASSERT_FALSE(thumbs.empty());
+  EXPECT_EQ(with("start"), 1) << ::testing::PrintToString(thumbs);
+  EXPECT_EQ(with("lost"), 1) << ::testing::PrintToString(thumbs);
+  EXPECT_EQ(with("reacquired"), 1) << ::testing::PrintToString(thumbs);
+  EXPECT_EQ(with("closest"), 1) << ::testing::PrintToString(thumbs);
+  EXPECT_LE(thumbs.size(), 8u);
+  EXPECT_TRUE(thumbs.front().ends_with("_start.jpg")) << "names sort in time order";
+
+  const std::string report = readFile(dir_ / "o" / "report.html");
+  EXPECT_EQ(count(report, "src=\"data:image/jpeg;base64,"), thumbs.size());
+  EXPECT_EQ(count(report, "<figcaption>lost, "), 1u) << "one thumbnail of the loss, captioned with its time";
 }
 
 }  // namespace
