@@ -89,11 +89,17 @@ void writeFileAtomic(const fs::path& file, std::string_view bytes) {
   }
 }
 
-void writeImageAtomic(const fs::path& file, const cv::Mat& image) {
+void writeImageAtomic(const fs::path& file, const cv::Mat& image, PngKind kind) {
   std::vector<unsigned char> buffer;
   bool ok = false;
+  // Only a strategy, no level: OpenCV then keeps its fast path (level 1, Sub filter); naming a
+  // level (even 1) switches libpng to trying every filter on every row, which is slower.
+  std::vector<int> params;
+  const std::string ext = file.extension().string();
+  if ((ext == ".png" || ext == ".PNG") && kind == PngKind::kImage)
+    params = {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED};
   try {
-    ok = cv::imencode(file.extension().string(), image, buffer);
+    ok = cv::imencode(ext, image, buffer, params);
   } catch (const cv::Exception& e) {
     throw OutputError("cannot encode " + file.string() + ": " + e.what());
   }

@@ -25,8 +25,14 @@ namespace followsim {
 // Throws OutputError (scenarios/recorders.h) naming `file` and the system's reason (e.g. "No
 // space left on device"); the temporary is removed and earlier files are kept.
 void writeFileAtomic(const std::filesystem::path& file, std::string_view bytes);
+// How writeImageAtomic compresses a PNG. Both are zlib level 1 with libpng's Sub filter (the
+// fastest settings OpenCV offers; any level or filter choice of ours costs more time):
+//   kImage  Z_FILTERED: for photos, depth and disparity; on rendered 640x480 frames about 25 %
+//           faster than OpenCV's default (Z_RLE) and about half the size.
+//   kLabels Z_RLE (OpenCV's default): for instance masks, long runs of one value.
+enum class PngKind { kImage, kLabels };
 // Encodes `image` by `file`'s extension (cv::imencode) and writes it with writeFileAtomic.
-void writeImageAtomic(const std::filesystem::path& file, const cv::Mat& image);
+void writeImageAtomic(const std::filesystem::path& file, const cv::Mat& image, PngKind kind = PngKind::kImage);
 inline constexpr const char* kTempSuffix = ".partial";
 // Removes the temporaries writeFileAtomic leaves when killed, in `dir` (not recursive).
 void removeStrayTemporaries(const std::filesystem::path& dir);

@@ -215,6 +215,7 @@ void DatasetRecorder::onStart(const ScenarioSpec& spec, const World& world) {
                {"people", spec.scene.people.size()},
                {"first_frame_number", 1},
                {"frame_to_tick", "tick = (frame - 1) * every"}};
+  if (!options_.randomization.is_null()) manifest_["randomization"] = options_.randomization;
   writeManifest(false);
 }
 
@@ -300,8 +301,8 @@ void DatasetRecorder::onTick(const TickView& view) {
     writeImageAtomic(files[1], right);
     writeImageAtomic(files[2], depth_mm);
     writeImageAtomic(files[3], disparity);
-    writeImageAtomic(files[4], mask_left);
-    writeImageAtomic(files[5], mask_right);
+    writeImageAtomic(files[4], mask_left, PngKind::kLabels);
+    writeImageAtomic(files[5], mask_right, PngKind::kLabels);
     // Labels last: a frame whose labels exist had all its images written.
     writeFileAtomic(files[6], text);
   };

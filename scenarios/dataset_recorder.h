@@ -20,7 +20,8 @@
 //                                visible fraction is below kVisibleFraction (scenarios/metrics.h,
 //                                as the closed-loop metrics score it); absent.txt: 1 on those lines
 //   manifest.json                scenario, file, seed, software version, frames, every, tracker,
-//                                complete (false until the run has finished)
+//                                complete (false until the run has finished), and with
+//                                `--randomize` what was drawn ("randomization", randomize.h)
 //
 // Per person in labels/N.json: id, mask_id, target, visible_fraction, occluded, truncated,
 // box_left / box_right (visible boxes from the masks, [x, y, w, h], null when not seen),
@@ -61,6 +62,9 @@ struct DatasetOptions {
   // At most `writer_threads` * 2 frames wait in memory; a write error surfaces at the next
   // onTick() or in finish().
   int writer_threads = 2;
+  // What domain randomization drew (scenarios/randomize.h), recorded in the manifest as
+  // "randomization"; null (the default) for a scene as the scenario describes it.
+  nlohmann::json randomization;
 };
 
 // Full (amodal) box of person `person` in camera `which` (0 left, 1 right): the bounding box of

@@ -141,6 +141,11 @@ std::string rgba(const Vector3d& c) {
                      num(std::clamp(c.z(), 0.0, 1.0)));
 }
 
+std::string rgb(const Vector3d& c) {
+  return fmt::format("{} {} {}", num(std::clamp(c.x(), 0.0, 1.0)), num(std::clamp(c.y(), 0.0, 1.0)),
+                     num(std::clamp(c.z(), 0.0, 1.0)));
+}
+
 }  // namespace
 
 const char* partName(PersonPart part) {
@@ -254,6 +259,25 @@ std::vector<Vector3d> skeletonSamplePoints(const PersonShape& sh, const PersonPo
   return out;
 }
 
+std::string textureMaterialMjcf(const SurfaceTexture& t, const std::string& name) {
+  if (t.builtin.empty()) return "";
+  std::string marks;
+  if (!t.mark.empty())
+    marks = fmt::format(" mark=\"{}\" markrgb=\"{}\" random=\"{}\"", t.mark, rgb(t.markrgb), num(t.random));
+  // 64 px is plenty for cloth seen at metres and keeps the upload and the texture cache small.
+  return fmt::format(
+      "    <texture name=\"{0}_tex\" type=\"2d\" builtin=\"{1}\" rgb1=\"{2}\" rgb2=\"{3}\"{4} "
+      "width=\"64\" height=\"64\"/>\n"
+      "    <material name=\"{0}\" texture=\"{0}_tex\" texuniform=\"true\" texrepeat=\"{5} {5}\" "
+      "specular=\"0.1\"/>\n",
+      name, t.builtin, rgb(t.rgb1), rgb(t.rgb2), marks, num(t.repeat));
+}
+
+std::string personAssetsMjcf(const PersonConfig& config, const std::string& name_prefix) {
+  return textureMaterialMjcf(config.clothes.shirt_texture, name_prefix + "_shirt") +
+         textureMaterialMjcf(config.clothes.pants_texture, name_prefix + "_pants");
+}
+
 std::string personMjcf(const PersonConfig& config, const std::string& name_prefix) {
   const PersonShape sh = PersonShape::fromHeight(config.height_m);
   const PersonPose pose = posePerson(sh, PersonScript(config).at(0));
@@ -263,12 +287,23 @@ std::string personMjcf(const PersonConfig& config, const std::string& name_prefi
   std::string xml;
   int geom_index = 0;
   std::string body_name;
+  // A textured shirt or pants geom names its material (personAssetsMjcf) instead of a colour.
+  const std::string shirt_material =
+      c.shirt_texture.builtin.empty() ? "" : fmt::format("material=\"{}_shirt\"", name_prefix);
+  const std::string pants_material =
+      c.pants_texture.builtin.empty() ? "" : fmt::format("material=\"{}_pants\"", name_prefix);
   const auto geom = [&](const std::string& shape_attrs, const Vector3d& colour) {
     const std::string name =
         geom_index == 0 ? body_name : fmt::format("{}_{}", body_name, geom_index);
     ++geom_index;
-    xml += fmt::format("      <geom name=\"{}\" {} rgba=\"{}\" {}/>\n", name, shape_attrs,
-                       rgba(colour), common);
+    const std::string& material = &colour == &c.shirt ? shirt_material
+                                  : &colour == &c.pants ? pants_material
+                                                        : std::string();
+    if (!material.empty())
+      xml += fmt::format("      <geom name=\"{}\" {} {} {}/>\n", name, shape_attrs, material, common);
+    else
+      xml += fmt::format("      <geom name=\"{}\" {} rgba=\"{}\" {}/>\n", name, shape_attrs,
+                         rgba(colour), common);
   };
   const auto ellipsoid = [&](const Vector3d& pos, const Vector3d& semi, const Vector3d& colour) {
     geom(fmt::format("type=\"ellipsoid\" pos=\"{}\" size=\"{}\"", vec(pos), vec(semi)), colour);

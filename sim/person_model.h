@@ -121,4 +121,12 @@ std::vector<Eigen::Vector3d> skeletonSamplePoints(const PersonShape& shape, cons
 // Throws std::invalid_argument for an invalid height or path (see PersonScript).
 std::string personMjcf(const PersonConfig& config, const std::string& name_prefix);
 
+// The <asset>-level MJCF the person's textured clothes need: a texture and a material
+// "PREFIX_shirt" / "PREFIX_pants" for each of config.clothes.shirt_texture / pants_texture that
+// is set (the material's texture carries the colours; personMjcf then names the material instead
+// of an rgba). Empty when the clothes have no textures.
+std::string personAssetsMjcf(const PersonConfig& config, const std::string& name_prefix);
+// One texture "NAME_tex" and material "NAME" for `texture`, or "" when texture.builtin is empty.
+std::string textureMaterialMjcf(const SurfaceTexture& texture, const std::string& name);
+
 }  // namespace followsim

@@ -20,11 +20,28 @@ struct CameraConfig {
   double latency_ms = 0;        // frames reach the tracker this late
   bool shadows = false;         // off by default: they cost frame rate on llvmpipe
   int antialias_samples = 0;    // MuJoCo offsamples; 0 = off (half the frame rate on llvmpipe)
+  // Standard deviation (8-bit grey levels) of per-pixel sensor noise added to both colour images;
+  // 0 = none. Drawn per tick from the scene's seed and the tick, so a seed replays the same noise;
+  // depth and instance masks are never noisy.
+  double noise_sigma = 0;
 };
 
 struct RobotConfig {
   Eigen::Vector3d start{0, 0, 0};  // x_m, y_m, yaw_rad in the world frame
   double max_speed_mps = 1.2;
+};
+
+// A MuJoCo builtin texture (<texture builtin=...>) for a surface: clothes, floor or walls.
+// builtin "" (the default) means none: clothes keep their plain colour, floor and walls the world
+// file's material. Colours are RGB in 0..1.
+struct SurfaceTexture {
+  std::string builtin;  // "", "checker", "gradient" or "flat"
+  Eigen::Vector3d rgb1{0.5, 0.5, 0.5}, rgb2{0.5, 0.5, 0.5};
+  std::string mark;     // "", "edge", "cross" or "random" (MuJoCo's texture marks)
+  Eigen::Vector3d markrgb{0, 0, 0};
+  double random = 0.01;  // share of marked pixels with mark "random"
+  double repeat = 1;     // texture repeats per metre (texuniform)
+  bool operator==(const SurfaceTexture&) const = default;
 };
 
 // Colours are RGB in 0..1.
@@ -34,6 +51,8 @@ struct Clothes {
   Eigen::Vector3d skin{0.85, 0.65, 0.5};
   Eigen::Vector3d hair{0.15, 0.1, 0.05};
   Eigen::Vector3d shoes{0.08, 0.08, 0.08};
+  // Textures of shirt (torso, upper arms) and pants (pelvis, thighs, shins); none by default.
+  SurfaceTexture shirt_texture, pants_texture;
 };
 
 // One step of a person's scripted path, executed in order.
@@ -75,9 +94,20 @@ struct LightEvent {
   double intensity = 1.0;  // factor on every light's diffuse colour as the world file sets it
 };
 
+// How the world looks beyond its file (domain randomization); the defaults leave it as authored.
+struct SceneLook {
+  double light_intensity = 1.0;  // factor on every light and the headlight; events scale from here
+  // Direction (world frame, pointing away from the light) of the world's first light.
+  bool has_light_direction = false;
+  Eigen::Vector3d light_direction{0, 0, -1};
+  SurfaceTexture floor;  // the geom named "floor"
+  SurfaceTexture wall;   // every world-body geom whose name starts with "wall"
+};
+
 struct SceneConfig {
   std::string world = "hall";  // models/worlds/<world>.xml
   CameraConfig camera;
+  SceneLook look;
   RobotConfig robot;
   std::vector<PersonConfig> people;
   std::vector<LightEvent> light_events;

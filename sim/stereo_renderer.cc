@@ -20,7 +20,8 @@ constexpr int kMaskSlices = 10, kMaskStacks = 5;
 }  // namespace
 
 StereoRenderer::StereoRenderer(World& world, const CameraConfig& camera)
-    : world_(world), width_(camera.width), height_(camera.height) {
+    : world_(world), width_(camera.width), height_(camera.height), noise_sigma_(camera.noise_sigma),
+      rate_hz_(camera.rate_hz) {
   mjModel* m = world.mutableModel();
   m->vis.global.offwidth = width_;
   m->vis.global.offheight = height_;
@@ -182,6 +183,10 @@ void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_
     // OpenGL rows run bottom-up: flip once, here.
     cv::flip(rgb, out, 0);
     cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
+    if (noise_sigma_ > 0) {
+      const auto tick = static_cast<std::int64_t>(std::llround(world_.time() * rate_hz_));
+      addCameraNoise(out, noise_sigma_, cameraNoiseKey(world_.config().seed, tick, c));
+    }
     if (with_depth) {
       const mjModel* m = world_.model();
       const float extent = static_cast<float>(m->stat.extent);
@@ -230,6 +235,47 @@ void StereoRenderer::renderInstances(cv::Mat& mask_left, cv::Mat* mask_right) {
     }
   }
   throwIfMujocoFailed("rendering the instance masks");
+}
+
+}  // namespace followsim
+
+namespace followsim {
+
+namespace {
+// splitmix64 (Steele, Lea and Flood 2014): a full-period 64-bit generator of plain integer steps.
+std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+}  // namespace
+
+std::uint64_t cameraNoiseKey(std::uint64_t seed, std::int64_t tick, int which) {
+  std::uint64_t state = seed ^ 0x4E4F495345ull;  // "NOISE": apart from the seed's other uses
+  std::uint64_t key = splitmix64(state);
+  key ^= static_cast<std::uint64_t>(tick) * 2 + static_cast<std::uint64_t>(which);
+  return splitmix64(key);
+}
+
+void addCameraNoise(cv::Mat& image, double sigma, std::uint64_t key) {
+  CV_Assert(image.depth() == CV_8U);
+  // Sum of four uniform bytes: 0 .. 1020, mean 510, standard deviation sqrt(4 (256^2 - 1) / 12).
+  const double unit = std::sqrt(4 * (256.0 * 256.0 - 1) / 12);
+  short table[1021];
+  for (int s = 0; s <= 1020; ++s) table[s] = static_cast<short>(std::lround(sigma * (s - 510) / unit));
+  std::uint64_t state = key;
+  const int row_values = image.cols * image.channels();
+  for (int r = 0; r < image.rows; ++r) {
+    unsigned char* p = image.ptr<unsigned char>(r);
+    for (int i = 0; i < row_values; i += 2) {
+      const std::uint64_t u = splitmix64(state);
+      const int a = static_cast<int>((u & 0xff) + ((u >> 8) & 0xff) + ((u >> 16) & 0xff) + ((u >> 24) & 0xff));
+      const int b = static_cast<int>(((u >> 32) & 0xff) + ((u >> 40) & 0xff) + ((u >> 48) & 0xff) + (u >> 56));
+      p[i] = cv::saturate_cast<unsigned char>(p[i] + table[a]);
+      if (i + 1 < row_values) p[i + 1] = cv::saturate_cast<unsigned char>(p[i + 1] + table[b]);
+    }
+  }
 }
 
 }  // namespace followsim

@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -32,7 +33,9 @@ class StereoRenderer {
 
   // Both colour images (BGR, 8-bit, row 0 at the top) of the world as it is now; with
   // depth_left, also the left camera's metric depth (CV_32F metres along the optical axis,
-  // kNoDepth where nothing was hit).
+  // kNoDepth where nothing was hit). With camera.noise_sigma > 0 both colour images get sensor
+  // noise (addCameraNoise) keyed by the scene's seed, the tick (round(time * rate_hz)) and the
+  // camera; the depth is never noisy.
   void renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_left);
   // Instance masks (CV_16U: person index + 1, kBackgroundId elsewhere) of the left camera and,
   // when mask_right is given, of the right one. Unlit flat colours, so cheaper than a colour render.
@@ -52,6 +55,16 @@ class StereoRenderer {
   std::vector<unsigned char> rgb_;
   std::vector<float> zbuffer_;
   std::vector<unsigned short> segment_to_mask_;
+  double noise_sigma_ = 0, rate_hz_ = 15;
 };
+
+// Adds zero-mean, approximately Gaussian noise of standard deviation `sigma` (grey levels) to
+// every channel of every pixel of an 8-bit image, saturating at 0 and 255. Each sample is the sum
+// of four uniform bytes (Irwin-Hall, within 0.5 % of a Gaussian's spread; tails end at 3.5 sigma)
+// from a splitmix64 stream started at `key`: fixed integer arithmetic, so the same key gives the
+// same noise on every platform, and cheap (a 640x480 colour image in 1 to 2 ms).
+void addCameraNoise(cv::Mat& image, double sigma, std::uint64_t key);
+// The key of camera `which`'s noise at tick `tick` of a scene with `seed`.
+std::uint64_t cameraNoiseKey(std::uint64_t seed, std::int64_t tick, int which);
 
 }  // namespace followsim

@@ -62,6 +62,46 @@ std::filesystem::path worldFile(const SceneConfig& config) {
   return file;
 }
 
+constexpr const char* kFloorMaterial = "followsim_floor";
+constexpr const char* kWallMaterial = "followsim_wall";
+
+// SceneLook's floor and wall materials replace the world file's on the render model: MJCF cannot
+// re-dress geoms of an included file, but geom_matid can be changed before the GPU context is made.
+void applySurfaceLook(mjModel* m, const SceneLook& look) {
+  const int floor = look.floor.builtin.empty() ? -1 : mj_name2id(m, mjOBJ_MATERIAL, kFloorMaterial);
+  const int wall = look.wall.builtin.empty() ? -1 : mj_name2id(m, mjOBJ_MATERIAL, kWallMaterial);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != 0) continue;
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string n = name ? name : "";
+    const int mat = n == "floor" ? floor : n.rfind("wall", 0) == 0 ? wall : -1;
+    if (mat < 0) continue;
+    m->geom_matid[g] = mat;
+    // The default geom colour lets the material's texture show (an explicit rgba would tint it).
+    const float neutral[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    std::copy_n(neutral, 4, m->geom_rgba + 4 * g);
+  }
+}
+
+// SceneLook's key-light direction and intensity (before events, which scale from here).
+void applyLightLook(mjModel* m, const SceneLook& look) {
+  if (look.has_light_direction && m->nlight > 0 && look.light_direction.norm() > 0) {
+    const Eigen::Vector3d d = look.light_direction.normalized();
+    for (int k = 0; k < 3; ++k) m->light_dir[k] = d[k];
+  }
+  if (look.light_intensity == 1.0) return;  // as authored: leave the floats untouched
+  const auto f = static_cast<float>(look.light_intensity);
+  for (int i = 0; i < 3 * m->nlight; ++i) {
+    m->light_diffuse[i] *= f;
+    m->light_ambient[i] *= f;
+    m->light_specular[i] *= f;
+  }
+  for (int i = 0; i < 3; ++i) {
+    m->vis.headlight.diffuse[i] *= f;
+    m->vis.headlight.ambient[i] *= f;
+  }
+}
+
 // OpenCV camera axes (x right, y down, z forward) expressed in MuJoCo's camera frame
 // (x right, y up, looking along -z).
 const Eigen::Matrix3d kCvFromMujocoCam = Eigen::Vector3d(1, -1, -1).asDiagonal();
@@ -78,6 +118,14 @@ std::string composeSceneXml(const SceneConfig& config) {
   std::ostringstream xml;
   xml << "<mujoco model=\"followsim scene\">\n";
   xml << "  <include file=\"" << config.world << ".xml\"/>\n";
+  // Textures of randomized clothes, floor and walls; none (no <asset> at all) by default, so a
+  // plain scene compiles exactly as before.
+  std::string assets;
+  for (size_t i = 0; i < config.people.size(); ++i)
+    assets += personAssetsMjcf(config.people[i], fmt::format("person{}", i));
+  assets += textureMaterialMjcf(config.look.floor, kFloorMaterial);
+  assets += textureMaterialMjcf(config.look.wall, kWallMaterial);
+  if (!assets.empty()) xml << "  <asset>\n" << assets << "  </asset>\n";
   xml << "  <worldbody>\n";
   for (size_t i = 0; i < config.people.size(); ++i)
     xml << personMjcf(config.people[i], fmt::format("person{}", i));
@@ -208,7 +256,9 @@ World::World(const SceneConfig& config) : config_(config) {
   states_.resize(people_.size());
   poses_.resize(people_.size());
 
-  // Lights, as authored, so events can scale them.
+  // Lights, as authored (and as the look sets them), so events can scale them.
+  applySurfaceLook(m, config.look);
+  applyLightLook(m, config.look);
   light_diffuse0_.assign(m->light_diffuse, m->light_diffuse + 3 * m->nlight);
   light_ambient0_.assign(m->light_ambient, m->light_ambient + 3 * m->nlight);
   light_specular0_.assign(m->light_specular, m->light_specular + 3 * m->nlight);

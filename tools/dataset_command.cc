@@ -2,6 +2,8 @@
 // (layout in scenarios/dataset_recorder.h). --shard I/N takes the scenarios at positions
 // I, I + N, I + 2N, ... (0-based) of the list as given, so N processes with I = 0..N-1 split a
 // list without overlap. --bench adds frames/s of the export and of render-only on the same scene.
+// --randomize draws each scene's look (scenarios/randomize.h) from the seed (--seed, else the
+// scenario's) and records the draws in the manifest.
 
 #include <fmt/format.h>
 
@@ -12,6 +14,7 @@
 #include <set>
 
 #include "scenarios/dataset_recorder.h"
+#include "scenarios/randomize.h"
 #include "scenarios/recorders.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
@@ -36,6 +39,8 @@ struct DatasetArgs {
   bool resume = false;
   std::string tracker;
   bool bench = false;
+  bool randomize = false;
+  long long seed = -1;  // < 0: the scenario's
 };
 
 int dataset(const DatasetArgs& args) {
@@ -59,12 +64,22 @@ int dataset(const DatasetArgs& args) {
   if (args.every < 1) throw std::invalid_argument(fmt::format("--every {} must be at least 1", args.every));
   prepareOutputDir(args.out);
 
-  for (const auto& spec : specs) {
+  for (auto& spec : specs) {
+    // --seed replaces the scenario's seed (for everything drawn from it, as `run --seed` does);
+    // --randomize then draws the scene's look from that seed.
+    if (args.seed >= 0) spec.scene.seed = static_cast<std::uint64_t>(args.seed);
+    nlohmann::json randomization;
+    if (args.randomize) {
+      RandomizedScene randomized = randomizeScene(spec.scene, spec.scene.seed);
+      spec.scene = std::move(randomized.scene);
+      randomization = std::move(randomized.description);
+    }
     DatasetOptions options;
     options.every = args.every;
     options.resume = args.resume;
     options.software_version = FOLLOWSIM_VERSION;
     options.tracker = args.tracker;
+    options.randomization = randomization;
     RunOptions run_options;
     run_options.tracker = args.tracker;
     Runner runner(spec, run_options);
@@ -72,20 +87,40 @@ int dataset(const DatasetArgs& args) {
     ProgressLine progress;
     runner.addObserver(recorder);
     runner.addObserver(progress);
+    const auto start = std::chrono::steady_clock::now();
     const RunResult result = runner.run();
     progress.finish();
     recorder.finish();
+    // The export's time includes waiting for the last frames to be written.
+    const double export_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << fmt::format("{}: {} frames in {} ({} written, {} already there)\n", spec.name, recorder.frames(),
                              (fs::path(args.out) / spec.name).string(), recorder.framesWritten(),
                              recorder.framesSkipped());
     if (args.bench) {
-      const double labelled = result.ticks.size() / result.cost.wall_s;
+      const double labelled = result.ticks.size() / export_s;
       const double render = renderOnlyPairsPerSecond(spec, static_cast<int>(std::min<std::size_t>(result.ticks.size(), 150)));
       std::cout << fmt::format(
           "  bench: labelled export {:.1f} ticks/s (each tick labelled, {} frames written), render-only {:.1f} "
           "stereo pairs/s, ratio {:.2f} ({}x{}, {})\n",
           labelled, recorder.framesWritten(), render, labelled / render, spec.scene.camera.width,
           spec.scene.camera.height, result.cost.gl_renderer);
+      // Where the export's time goes, mean ms per tick; "dataset" is the recorder's onTick (labels,
+      // handing the frame to the writers, and waiting while their queue is full).
+      const StageTimes& st = result.cost.stages;
+      auto mean = [](const std::vector<double>& v) {
+        double sum = 0;
+        for (double x : v) sum += x;
+        return v.empty() ? 0.0 : sum / v.size();
+      };
+      const double stages = mean(st.physics_ms) + mean(st.render_ms) + mean(st.ground_truth_ms) +
+                            mean(st.tracker_ms) + mean(st.controller_ms);
+      std::cout << fmt::format(
+          "  bench: ms/tick: physics {:.2f}, colour+depth {:.2f}, masks+labels {:.2f}, tracker {:.2f}, "
+          "controller {:.2f}, dataset {:.2f}, final drain {:.2f}; total {:.2f}\n",
+          mean(st.physics_ms), mean(st.render_ms), mean(st.ground_truth_ms), mean(st.tracker_ms),
+          mean(st.controller_ms), mean(st.tick_ms) - stages,
+          1000 * (export_s - result.cost.wall_s) / std::max<std::size_t>(1, result.ticks.size()),
+          1000 * export_s / std::max<std::size_t>(1, result.ticks.size()));
     }
   }
   return kExitOk;
@@ -102,6 +137,10 @@ void registerDataset(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "keep frames whose files all exist");
   cmd->add_option("--tracker", args->tracker, "override the tracker that drives the robot");
   cmd->add_flag("--bench", args->bench, "also print labelled frames/s against render-only frames/s");
+  cmd->add_flag("--randomize", args->randomize,
+                "domain randomization from the seed: clothes, heights, speeds, lights, floor, walls, camera noise");
+  cmd->add_option("--seed", args->seed, "override the scenario's seed (also the randomization's)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { guarded([args] { return dataset(*args); }); });
 }
 

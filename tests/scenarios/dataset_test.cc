@@ -8,6 +8,7 @@
 #include <array>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -17,6 +18,7 @@
 
 #include "scenarios/dataset_formats.h"
 #include "scenarios/dataset_recorder.h"
+#include "scenarios/randomize.h"
 #include "scenarios/recorders.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
@@ -101,6 +103,9 @@ class Dataset : public ::testing::Test {
     root_ = fs::temp_directory_path() / ("followsim_dataset_test_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     spec_ = std::make_unique<ScenarioSpec>(parseScenario(kScenario, "dataset_test.yaml"));
+    // FOLLOWSIM_DATASET_TEST_RANDOMIZE=SEED runs every test of this suite on a randomized scene.
+    if (const char* seed = std::getenv("FOLLOWSIM_DATASET_TEST_RANDOMIZE"); seed && *seed)
+      spec_->scene = randomizeScene(spec_->scene, std::stoull(seed)).scene;
     Runner runner(*spec_, {});
     DatasetRecorder recorder(dir(), {});
     probe_ = std::make_unique<DepthProbe>();
@@ -147,12 +152,14 @@ TEST_F(Dataset, WritesEveryFileOfEveryFrameAndTheManifest) {
     EXPECT_EQ(e.path().filename().string().find(kTempSuffix), std::string::npos) << e.path();
 }
 
-TEST_F(Dataset, EachMaskBoundingBoxEqualsTheLabelledVisibleBox) {
+// Compares every mask's per-id bounding box with the labelled visible boxes of a sequence;
+// returns how many boxes were compared.
+int compareMasksWithLabels(const fs::path& dir, int frames) {
   int compared = 0;
-  for (int f = 1; f <= kFrames; ++f) {
-    const auto labels = readJson(dir() / "labels" / (stem(f) + ".json"));
+  for (int f = 1; f <= frames; ++f) {
+    const auto labels = readJson(dir / "labels" / (stem(f) + ".json"));
     for (const auto& [side, key] : {std::pair{"mask", "box_left"}, std::pair{"mask_right", "box_right"}}) {
-      const auto boxes = maskBoxes(readImage(dir() / side / (stem(f) + ".png")));
+      const auto boxes = maskBoxes(readImage(dir / side / (stem(f) + ".png")));
       for (const auto& person : labels["people"]) {
         const int id = person["mask_id"];
         const auto it = boxes.find(id);
@@ -166,7 +173,35 @@ TEST_F(Dataset, EachMaskBoundingBoxEqualsTheLabelledVisibleBox) {
       for (const auto& [id, box] : boxes) EXPECT_LE(id, static_cast<int>(labels["people"].size()));
     }
   }
-  EXPECT_GT(compared, kFrames);  // both people, both images, most frames
+  return compared;
+}
+
+TEST_F(Dataset, EachMaskBoundingBoxEqualsTheLabelledVisibleBox) {
+  EXPECT_GT(compareMasksWithLabels(dir(), kFrames), kFrames);  // both people, both images, most frames
+}
+
+TEST(DatasetRandomized, MasksStillMatchLabelsAndTheManifestRecordsTheDraws) {
+  const fs::path root = fs::temp_directory_path() / ("followsim_dataset_rnd_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  ScenarioSpec spec = parseScenario(kScenario, "dataset_test.yaml");
+  RandomizedScene randomized = randomizeScene(spec.scene, 11);
+  spec.scene = randomized.scene;
+  DatasetOptions options;
+  options.randomization = randomized.description;
+  Runner runner(spec, {});
+  DatasetRecorder recorder(root / "seq", options);
+  runner.addObserver(recorder);
+  runner.run();
+  recorder.finish();
+  EXPECT_GT(compareMasksWithLabels(root / "seq", kFrames), kFrames);
+  const auto manifest = readJson(root / "seq" / "manifest.json");
+  EXPECT_EQ(manifest["randomization"], randomized.description);
+  EXPECT_EQ(manifest["randomization"]["seed"], 11);
+  fs::remove_all(root);
+}
+
+TEST_F(Dataset, WithoutRandomizationTheManifestHasNoRandomization) {
+  EXPECT_FALSE(readJson(dir() / "manifest.json").contains("randomization"));
 }
 
 TEST_F(Dataset, DisparityIsFxTimesBaselineOverDepth) {

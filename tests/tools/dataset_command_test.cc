@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -154,6 +155,44 @@ TEST_F(DatasetCommand, EvalWithTooFewPredictionsFailsNamingBothFiles) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("short.txt"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("groundtruth_rect.txt"), std::string::npos) << r.output;
+}
+
+// Every file of a folder, by path relative to it, with its bytes.
+std::map<std::string, std::string> folderBytes(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = readFile(e.path());
+  return files;
+}
+
+TEST_F(DatasetCommand, RandomizedExportsAreByteIdenticalForOneSeedAndDifferForAnother) {
+  const fs::path yaml = scenario("rnd");
+  const auto exportWith = [&](const std::string& seed, const std::string& out) {
+    const Result r = runFollowsim("dataset " + yaml.string() + " --randomize --seed " + seed + " --out " +
+                                  (dir_ / out).string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return folderBytes(dir_ / out / "rnd");
+  };
+  const auto a = exportWith("3", "a"), b = exportWith("3", "b"), c = exportWith("4", "c");
+  ASSERT_GT(a.size(), 100u);  // 21 frames x 7 files and the sequence files
+  EXPECT_TRUE(a == b) << "two exports with seed 3 differ";
+  int left_differ = 0;
+  for (const auto& [path, bytes] : a)
+    if (path.rfind("left/", 0) == 0 && c.count(path) && c.at(path) != bytes) ++left_differ;
+  EXPECT_EQ(left_differ, 21);  // every frame looks different with another seed
+  const auto manifest = nlohmann::json::parse(a.at("manifest.json"));
+  EXPECT_EQ(manifest["seed"], 3);
+  EXPECT_EQ(manifest["randomization"]["seed"], 3);
+  EXPECT_EQ(manifest["randomization"]["people"][0]["id"], "target");
+  EXPECT_GT(manifest["randomization"]["noise_sigma"].get<double>(), 0);
+}
+
+TEST_F(DatasetCommand, WithoutRandomizeTheSeedOnlyReplacesTheScenariosSeed) {
+  const Result r = runFollowsim("dataset " + scenario("plain").string() + " --seed 8 --out " + (dir_ / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto manifest = readJson(dir_ / "out" / "plain" / "manifest.json");
+  EXPECT_EQ(manifest["seed"], 8);
+  EXPECT_FALSE(manifest.contains("randomization"));
 }
 
 }  // namespace
