@@ -45,6 +45,6 @@ if(FOLLOWSIM_BUILD_SIM)
     LIBS followsim::scenarios)
   followsim_module_tests(tools
     QUICK "Cli.MissingScenarioFileIsNamed:Cli.UnknownKeyNamesFileLineAndKey:Cli.MalformedYamlNamesFileAndLine:Regress.ListShowsTheShardOfTheSortedRunList:Regress.BadShardAndMissingPathAreBadInput:RegressSweep.ShardsOverASweepFileHoldEveryVariantOnce"
-    SCENARIO "RegressThumbnails.*"
+    SCENARIO "RegressThumbnails.*:ChallengeSet.*"
     LIBS followsim::scenarios)
 endif()
