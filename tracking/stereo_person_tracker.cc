@@ -5,9 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <vector>
-#include <cstdio>
-#include <cstdlib>
-static const bool kDbg = std::getenv("FST_DEBUG") != nullptr;  // DEBUG-REMOVE
 
 #include "tracking/stereo_range.h"
 
@@ -54,8 +51,6 @@ struct StereoPersonTracker::Impl {
     PartHistograms parts;
     double score = -std::numeric_limits<double>::infinity();
     cv::Vec2d support{0, -1};  // columns spanned by patches at the person's range (empty: lo > hi)
-    const char* why = "";  // DEBUG-REMOVE
-    double zm = 0;  // DEBUG-REMOVE
   };
 
   Impl(const TrackerContext& c, const StereoPersonTrackerParams& params)
@@ -164,7 +159,6 @@ struct StereoPersonTracker::Impl {
     const cv::Rect2d standing = boxAt(box.x + 0.5 * box.width, z_m, person_height_m);
     const double shirt = appearance.shirtTop(standing, standing.y - 0.1 * standing.height,
                                              standing.y + 0.65 * standing.height);
-    if (kDbg) std::fprintf(stderr, "  shirt %.1f standing.y %.1f h %.1f app %.2f\n", shirt, standing.y, standing.height, apparent_height_m);  // DEBUG-REMOVE
     if (shirt <= 2) return apparent_height_m;
     const double shirt_height_m = p.camera_height_m - (shirt - K.cy) * z_m / K.fy;
     const double h = std::clamp(shirt_height_m + head_above_shirt_m, 0.5 * person_height_m,
@@ -248,13 +242,12 @@ struct StereoPersonTracker::Impl {
       // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
       // the predicted range, only while the track is fresh and when nothing nearer stands in
       // the box (an occluder).
-      if (lost || t_unseen > p.bearing_only_after_s || closer > std::max(1, n / 4)) { c.why = "norange"; return; }
+      if (lost || t_unseen > p.bearing_only_after_s || closer > std::max(1, n / 4)) return;
       bearing_only = true;
       z = z_pred;
     }
-    c.zm = z; c.ratio = ratio;
-    if (!lost && std::abs(z - z_pred) > gate_m) { c.why = "gate"; return; }
-    if (!lost && !bearing_only && ratio < p.min_depth_ratio) { c.why = "ratio"; return; }
+    if (!lost && std::abs(z - z_pred) > gate_m) return;
+    if (!lost && !bearing_only && ratio < p.min_depth_ratio) return;
     c.z_m = z;
     c.ratio = ratio;
     c.height_m = measureHeight(c.box, z);
@@ -270,11 +263,11 @@ struct StereoPersonTracker::Impl {
       if ((c.p_O - last_seen_O).norm() > 0.5 + p.max_target_speed_mps * t_unseen) return;
     } else {
       c.d2 = kalman.mahalanobis2(c.p_O, c.R_O);
-      if (c.d2 > p.gate_chi2) { c.why = "maha"; return; }
+      if (c.d2 > p.gate_chi2) return;
     }
     c.parts = appearance.describe(c.box);
     c.similarity = appearance.similarity(c.parts);
-    if (c.similarity < (lost ? p.reacquire_similarity : p.min_similarity)) { c.why = "sim"; return; }
+    if (c.similarity < (lost ? p.reacquire_similarity : p.min_similarity)) return;
     c.likelihood = appearance.likelihood(c.box);
     c.score = c.likelihood + 0.25 * c.similarity + 0.1 * ratio - 0.005 * c.d2;
   }
@@ -357,11 +350,6 @@ struct StereoPersonTracker::Impl {
         best = &c;
     }
 
-    if (kDbg) {  // DEBUG-REMOVE
-      std::fprintf(stderr, "t %.3f st %d zp %.2f up %.0f gate %.2f |", frame.stamp_s, (int)state, z_pred, u_pred, gate_m);
-      for (auto& c : candidates) std::fprintf(stderr, " [%c u %.0f z %.2f R %.2f s %.2f d2 %.1f %s%s]", &c < &candidates[0] + (candidates.size() - (candidates.size())) ? 'x' : 'c', c.u_px, c.zm, c.ratio, c.similarity, c.d2, c.why, &c == best ? " *" : "");
-      std::fprintf(stderr, "\n");
-    }
     TargetEstimate e;
     if (best) {
       if (lost) kalman.init(best->p_O, best->R_O);
