@@ -10,7 +10,9 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <stdexcept>
 
+#include "scenarios/png_writer.h"
 #include "scenarios/recorders.h"
 
 namespace followsim {
@@ -90,14 +92,25 @@ void writeFileAtomic(const fs::path& file, std::string_view bytes) {
 }
 
 void writeImageAtomic(const fs::path& file, const cv::Mat& image, PngKind kind) {
+  const std::string ext = file.extension().string();
+  const bool png = ext == ".png" || ext == ".PNG";
+  const int type = image.type();
+  if (png && (type == CV_8UC3 || type == CV_8UC1 || type == CV_16UC1)) {
+    std::string bytes;
+    try {
+      bytes = kind == PngKind::kLabels ? encodePngRunLength(image) : encodePng(image);
+    } catch (const std::exception& e) {
+      throw OutputError("cannot encode " + file.string() + ": " + e.what());
+    }
+    writeFileAtomic(file, bytes);
+    return;
+  }
   std::vector<unsigned char> buffer;
   bool ok = false;
   // Only a strategy, no level: OpenCV then keeps its fast path (level 1, Sub filter); naming a
   // level (even 1) switches libpng to trying every filter on every row, which is slower.
   std::vector<int> params;
-  const std::string ext = file.extension().string();
-  if ((ext == ".png" || ext == ".PNG") && kind == PngKind::kImage)
-    params = {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED};
+  if (png && kind == PngKind::kImage) params = {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED};
   try {
     ok = cv::imencode(ext, image, buffer, params);
   } catch (const cv::Exception& e) {

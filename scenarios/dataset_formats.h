@@ -25,13 +25,15 @@ namespace followsim {
 // Throws OutputError (scenarios/recorders.h) naming `file` and the system's reason (e.g. "No
 // space left on device"); the temporary is removed and earlier files are kept.
 void writeFileAtomic(const std::filesystem::path& file, std::string_view bytes);
-// How writeImageAtomic compresses a PNG. Both are zlib level 1 with libpng's Sub filter (the
-// fastest settings OpenCV offers; any level or filter choice of ours costs more time):
-//   kImage  Z_FILTERED: for photos, depth and disparity; on rendered 640x480 frames about 25 %
-//           faster than OpenCV's default (Z_RLE) and about half the size.
-//   kLabels Z_RLE (OpenCV's default): for instance masks, long runs of one value.
+// How writeImageAtomic compresses a PNG. 8-bit BGR, 8-bit grey and 16-bit grey images go
+// through scenarios/png_writer.h:
+//   kImage  encodePng (libdeflate level 1, rows unfiltered): for photos, depth and disparity.
+//   kLabels encodePngRunLength (run-length deflate): for instance masks, long runs of one value.
+// Other images go through OpenCV (zlib level 1, Sub filter; kImage with Z_FILTERED, kLabels with
+// Z_RLE).
 enum class PngKind { kImage, kLabels };
-// Encodes `image` by `file`'s extension (cv::imencode) and writes it with writeFileAtomic.
+// Encodes `image` by `file`'s extension (PNG: encodePng where it can, else cv::imencode) and
+// writes it with writeFileAtomic. Throws OutputError naming `file` when it cannot.
 void writeImageAtomic(const std::filesystem::path& file, const cv::Mat& image, PngKind kind = PngKind::kImage);
 inline constexpr const char* kTempSuffix = ".partial";
 // Removes the temporaries writeFileAtomic leaves when killed, in `dir` (not recursive).

@@ -7,6 +7,7 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <initializer_list>
 #include <mutex>
 #include <thread>
 #include <cmath>
@@ -162,6 +163,35 @@ struct DatasetRecorder::Writers {
     }
   }
 
+  // An image buffer of `size` and `type` that the writers have finished with (or a new one), so
+  // that handing a frame over costs one memcpy per image and no allocation or page faults.
+  cv::Mat take(cv::Size size, int type) {
+    {
+      std::lock_guard lock(buffers_mutex);
+      for (auto it = free_buffers.begin(); it != free_buffers.end(); ++it)
+        if (it->size() == size && it->type() == type) {
+          cv::Mat buffer = std::move(*it);
+          free_buffers.erase(it);
+          return buffer;
+        }
+    }
+    return cv::Mat(size, type);
+  }
+  cv::Mat copy(const cv::Mat& image) {
+    cv::Mat buffer = take(image.size(), image.type());
+    image.copyTo(buffer);
+    return buffer;
+  }
+  // Gives buffers back for take() (their content is no longer needed); keeps those only these
+  // Mats hold.
+  void recycle(std::initializer_list<cv::Mat*> images) {
+    std::lock_guard lock(buffers_mutex);
+    for (cv::Mat* m : images)
+      if (!m->empty() && m->u != nullptr && m->u->refcount == 1 && free_buffers.size() < kMaxFreeBuffers)
+        free_buffers.push_back(std::move(*m));
+  }
+
+  static constexpr std::size_t kMaxFreeBuffers = 64;
   std::size_t capacity;
   std::mutex mutex;
   std::condition_variable wake, room, idle;
@@ -170,6 +200,8 @@ struct DatasetRecorder::Writers {
   bool stopping = false;
   std::exception_ptr error;
   std::vector<std::thread> pool;
+  std::mutex buffers_mutex;
+  std::vector<cv::Mat> free_buffers;
 };
 
 DatasetRecorder::DatasetRecorder(const fs::path& dir, const DatasetOptions& options)
@@ -280,34 +312,37 @@ void DatasetRecorder::onTick(const TickView& view) {
   }
 
   if (writers_) writers_->raiseError();
-  // Depth in mm and KITTI disparity (fx * B / Z * 256) from the same float depth. The images are
-  // the job's own: the view's are valid during this call only.
-  const cv::Mat& depth = view.depth_left;
-  cv::Mat depth_mm, disparity(depth.size(), CV_16U);
-  depth.convertTo(depth_mm, CV_16U, 1000.0);
-  const double scale = 256.0 * k.fx * calibration_.baseline_m;
-  for (int y = 0; y < depth.rows; ++y) {
-    const float* z = depth.ptr<float>(y);
-    auto* out = disparity.ptr<unsigned short>(y);
-    for (int x = 0; x < depth.cols; ++x)
-      out[x] = z[x] > 0 ? cv::saturate_cast<unsigned short>(scale / z[x]) : 0;
-  }
-  const bool async = writers_ != nullptr;
-  auto own = [async](const cv::Mat& m) { return async ? m.clone() : m; };
-  auto job = [files, left = own(view.frame.left), right = own(view.frame.right), depth_mm, disparity,
-              mask_left = own(view.mask_left), mask_right = own(view.mask_right),
-              text = labels.dump(1) + "\n"] {
+  // The images are the job's own: the view's are valid during this call only. Everything that
+  // can wait (depth in mm, disparity, the labels' text, encoding) is done by the writers, so
+  // this thread goes back to rendering.
+  Writers* writers = writers_.get();
+  auto own = [writers](const cv::Mat& m) { return writers ? writers->copy(m) : m; };
+  const double disparity_scale = 256.0 * k.fx * calibration_.baseline_m;
+  auto job = [writers, files, disparity_scale, left = own(view.frame.left), right = own(view.frame.right),
+              depth = own(view.depth_left), mask_left = own(view.mask_left), mask_right = own(view.mask_right),
+              labels = std::move(labels)]() mutable {
     writeImageAtomic(files[0], left);
     writeImageAtomic(files[1], right);
+    // Depth in mm and KITTI disparity (fx * B / Z * 256) from the same float depth.
+    cv::Mat depth_mm = writers ? writers->take(depth.size(), CV_16U) : cv::Mat();
+    cv::Mat disparity = writers ? writers->take(depth.size(), CV_16U) : cv::Mat(depth.size(), CV_16U);
+    depth.convertTo(depth_mm, CV_16U, 1000.0);
     writeImageAtomic(files[2], depth_mm);
+    for (int y = 0; y < depth.rows; ++y) {
+      const float* z = depth.ptr<float>(y);
+      auto* out = disparity.ptr<unsigned short>(y);
+      for (int x = 0; x < depth.cols; ++x)
+        out[x] = z[x] > 0 ? cv::saturate_cast<unsigned short>(disparity_scale / z[x]) : 0;
+    }
     writeImageAtomic(files[3], disparity);
     writeImageAtomic(files[4], mask_left, PngKind::kLabels);
     writeImageAtomic(files[5], mask_right, PngKind::kLabels);
     // Labels last: a frame whose labels exist had all its images written.
-    writeFileAtomic(files[6], text);
+    writeFileAtomic(files[6], labels.dump(1) + "\n");
+    if (writers) writers->recycle({&left, &right, &depth, &mask_left, &mask_right, &depth_mm, &disparity});
   };
-  if (async)
-    writers_->push(std::move(job));
+  if (writers)
+    writers->push(std::move(job));
   else
     job();
   ++written_;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <set>
 
 #include "scenarios/dataset_recorder.h"
@@ -83,7 +84,8 @@ int dataset(const DatasetArgs& args) {
     RunOptions run_options;
     run_options.tracker = args.tracker;
     Runner runner(spec, run_options);
-    DatasetRecorder recorder(fs::path(args.out) / spec.name, options);
+    auto recorder_owner = std::make_unique<DatasetRecorder>(fs::path(args.out) / spec.name, options);
+    DatasetRecorder& recorder = *recorder_owner;
     ProgressLine progress;
     runner.addObserver(recorder);
     runner.addObserver(progress);
@@ -96,13 +98,16 @@ int dataset(const DatasetArgs& args) {
     std::cout << fmt::format("{}: {} frames in {} ({} written, {} already there)\n", spec.name, recorder.frames(),
                              (fs::path(args.out) / spec.name).string(), recorder.framesWritten(),
                              recorder.framesSkipped());
+    const int frames_written = recorder.framesWritten();
+    // The recorder's writer threads and buffers go before render-only is timed.
+    recorder_owner.reset();
     if (args.bench) {
       const double labelled = result.ticks.size() / export_s;
       const double render = renderOnlyPairsPerSecond(spec, static_cast<int>(std::min<std::size_t>(result.ticks.size(), 150)));
       std::cout << fmt::format(
           "  bench: labelled export {:.1f} ticks/s (each tick labelled, {} frames written), render-only {:.1f} "
           "stereo pairs/s, ratio {:.2f} ({}x{}, {})\n",
-          labelled, recorder.framesWritten(), render, labelled / render, spec.scene.camera.width,
+          labelled, frames_written, render, labelled / render, spec.scene.camera.width,
           spec.scene.camera.height, result.cost.gl_renderer);
       // Where the export's time goes, mean ms per tick; "dataset" is the recorder's onTick (labels,
       // handing the frame to the writers, and waiting while their queue is full).

@@ -1,0 +1,243 @@
+#include "scenarios/png_writer.h"
+
+#include <libdeflate.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <new>
+#include <stdexcept>
+#include <vector>
+
+namespace followsim {
+
+namespace {
+
+constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+constexpr unsigned char kFilterNone = 0, kFilterSub = 1;
+
+void put32(char* p, std::uint32_t v) {
+  p[0] = static_cast<char>(v >> 24);
+  p[1] = static_cast<char>(v >> 16);
+  p[2] = static_cast<char>(v >> 8);
+  p[3] = static_cast<char>(v);
+}
+
+// Fills in a chunk's length, and its CRC (over type and data) after the data. `chunk` points at
+// the length field; type and data are already in place.
+void sealChunk(char* chunk, std::size_t data_size) {
+  put32(chunk, static_cast<std::uint32_t>(data_size));
+  const std::uint32_t crc = libdeflate_crc32(0, chunk + 4, 4 + data_size);
+  put32(chunk + 8 + data_size, crc);
+}
+
+struct CompressorDeleter {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+
+// This thread's compressor at `level` (allocating one costs more than compressing a small image).
+libdeflate_compressor* compressorFor(int level) {
+  thread_local std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
+  thread_local int compressor_level = -1;
+  if (!compressor || compressor_level != level) {
+    compressor.reset(libdeflate_alloc_compressor(level));
+    if (!compressor) throw std::bad_alloc();
+    compressor_level = level;
+  }
+  return compressor.get();
+}
+
+// The scanlines of `image` as PNG stores them (filter byte + row): with the Sub filter (each
+// byte minus the byte one pixel to its left) when `sub`, else unfiltered (filter 0). Rows go
+// through `row` first (BGR to RGB, 16-bit samples to big-endian) so that the filter pass is a
+// plain byte loop the compiler vectorizes.
+void filterRows(const cv::Mat& image, bool sub, std::vector<unsigned char>& out) {
+  const int rows = image.rows, cols = image.cols;
+  const int type = image.type();
+  const std::size_t bpp = image.elemSize();
+  const std::size_t row_bytes = static_cast<std::size_t>(cols) * bpp;
+  out.resize(static_cast<std::size_t>(rows) * (row_bytes + 1));
+  thread_local std::vector<unsigned char> row;
+  row.resize(row_bytes);
+  unsigned char* dst = out.data();
+  for (int y = 0; y < rows; ++y, dst += row_bytes + 1) {
+    dst[0] = sub ? kFilterSub : kFilterNone;
+    unsigned char* d = dst + 1;
+    const unsigned char* r = image.ptr<unsigned char>(y);
+    if (type == CV_8UC3) {
+      unsigned char* t = sub ? row.data() : d;
+      for (int x = 0; x < cols; ++x) {
+        t[3 * x] = r[3 * x + 2];
+        t[3 * x + 1] = r[3 * x + 1];
+        t[3 * x + 2] = r[3 * x];
+      }
+      r = t;
+    } else if (type == CV_16UC1) {
+      const std::uint16_t* s = image.ptr<std::uint16_t>(y);
+      unsigned char* t = sub ? row.data() : d;
+      for (int x = 0; x < cols; ++x) {
+        t[2 * x] = static_cast<unsigned char>(s[x] >> 8);
+        t[2 * x + 1] = static_cast<unsigned char>(s[x]);
+      }
+      r = t;
+    } else if (!sub) {
+      std::memcpy(d, r, row_bytes);
+    }
+    if (!sub) continue;
+    for (std::size_t i = 0; i < bpp && i < row_bytes; ++i) d[i] = r[i];
+    for (std::size_t i = bpp; i < row_bytes; ++i) d[i] = static_cast<unsigned char>(r[i] - r[i - bpp]);
+  }
+}
+
+// Deflate with fixed Huffman codes and only matches at distance 1 and 2: run-length coding of
+// bytes and of 16-bit samples, what an instance mask needs (long runs of one id), at a fraction of
+// a general compressor's time. Writes a complete zlib stream (header, one final block, Adler-32).
+class RunLengthDeflate {
+ public:
+  explicit RunLengthDeflate(std::vector<unsigned char>& out) : out_(out) {}
+
+  void compress(const unsigned char* data, std::size_t n) {
+    out_.clear();
+    out_.reserve(n / 8 + 64);
+    out_.push_back(0x78);  // CMF: deflate, 32 KiB window
+    out_.push_back(0x01);  // FLG: fastest, no dictionary; (0x78 * 256 + 0x01) % 31 == 0
+    bits(1, 1);            // BFINAL
+    bits(1, 2);            // BTYPE 01: fixed Huffman codes
+    std::size_t i = 0;
+    while (i < n) {
+      std::size_t best = 0, best_distance = 0;
+      for (std::size_t distance : {std::size_t{2}, std::size_t{1}}) {
+        if (i < distance) continue;
+        const std::size_t limit = std::min<std::size_t>(n - i, kMaxMatch);
+        std::size_t len = 0;
+        while (len < limit && data[i + len] == data[i + len - distance]) ++len;
+        if (len > best) best = len, best_distance = distance;
+        if (best == limit) break;
+      }
+      if (best >= kMinMatch) {
+        match(best, best_distance);
+        i += best;
+      } else {
+        literal(data[i]);
+        ++i;
+      }
+    }
+    code(256);  // end of block
+    flush();
+    const std::uint32_t adler = libdeflate_adler32(1, data, n);
+    for (int shift = 24; shift >= 0; shift -= 8) out_.push_back(static_cast<unsigned char>(adler >> shift));
+  }
+
+ private:
+  static constexpr std::size_t kMinMatch = 3, kMaxMatch = 258;
+
+  void bits(std::uint32_t value, int count) {  // LSB first
+    acc_ |= static_cast<std::uint64_t>(value) << used_;
+    used_ += count;
+    while (used_ >= 8) {
+      out_.push_back(static_cast<unsigned char>(acc_));
+      acc_ >>= 8;
+      used_ -= 8;
+    }
+  }
+  void flush() {
+    if (used_ > 0) out_.push_back(static_cast<unsigned char>(acc_));
+    acc_ = 0;
+    used_ = 0;
+  }
+  // Huffman codes go most significant bit first: reversed into the LSB-first stream.
+  void huffman(std::uint32_t c, int length) {
+    std::uint32_t reversed = 0;
+    for (int k = 0; k < length; ++k) reversed |= ((c >> k) & 1u) << (length - 1 - k);
+    bits(reversed, length);
+  }
+  // A symbol of the fixed literal/length alphabet (RFC 1951, 3.2.6).
+  void code(int symbol) {
+    if (symbol < 144) huffman(0x30 + symbol, 8);
+    else if (symbol < 256) huffman(0x190 + (symbol - 144), 9);
+    else if (symbol < 280) huffman(symbol - 256, 7);
+    else huffman(0xC0 + (symbol - 280), 8);
+  }
+  void literal(unsigned char b) { code(b); }
+  void match(std::size_t length, std::size_t distance) {
+    static constexpr int kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                      31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+    static constexpr int kExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                       2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+    int k = 28;
+    while (kBase[k] > static_cast<int>(length)) --k;
+    code(257 + k);
+    if (kExtra[k] > 0) bits(static_cast<std::uint32_t>(length - kBase[k]), kExtra[k]);
+    huffman(static_cast<std::uint32_t>(distance - 1), 5);  // distance codes 0 (1) and 1 (2), no extra bits
+  }
+
+  std::vector<unsigned char>& out_;
+  std::uint64_t acc_ = 0;
+  int used_ = 0;
+};
+
+void checkImage(const cv::Mat& image) {
+  const int type = image.type();
+  if (type != CV_8UC3 && type != CV_8UC1 && type != CV_16UC1)
+    throw std::invalid_argument("encodePng: only 8-bit BGR, 8-bit grey and 16-bit grey images");
+  if (image.dims != 2 || image.rows <= 0 || image.cols <= 0)
+    throw std::invalid_argument("encodePng: the image is empty");
+  // One IDAT chunk holds at most 2^31 - 1 bytes; keep well inside it (a 16k x 16k colour image fits).
+  if (static_cast<double>(image.rows) * (image.cols * image.elemSize() + 1) > 1.0e9)
+    throw std::invalid_argument("encodePng: the image is too large for one IDAT chunk");
+}
+
+// The PNG file around a zlib stream of the image's scanlines.
+std::string assemble(const cv::Mat& image, const unsigned char* zlib, std::size_t zlib_size) {
+  const int type = image.type();
+  constexpr std::size_t kIhdrAt = 8, kIdatAt = kIhdrAt + 12 + 13;
+  // signature | IHDR (12 + 13) | IDAT (12 + data) | IEND (12)
+  std::string png(kIdatAt + 12 + zlib_size + 12, '\0');
+  char* p = png.data();
+  std::memcpy(p, kSignature, 8);
+
+  char* ihdr = p + kIhdrAt;
+  std::memcpy(ihdr + 4, "IHDR", 4);
+  put32(ihdr + 8, static_cast<std::uint32_t>(image.cols));
+  put32(ihdr + 12, static_cast<std::uint32_t>(image.rows));
+  ihdr[16] = static_cast<char>(type == CV_16UC1 ? 16 : 8);  // bit depth
+  ihdr[17] = static_cast<char>(type == CV_8UC3 ? 2 : 0);    // colour type: truecolour or grey
+  ihdr[18] = ihdr[19] = ihdr[20] = 0;                        // deflate, adaptive filtering, no interlace
+  sealChunk(ihdr, 13);
+
+  char* idat = p + kIdatAt;
+  std::memcpy(idat + 4, "IDAT", 4);
+  std::memcpy(idat + 8, zlib, zlib_size);
+  sealChunk(idat, zlib_size);
+
+  char* iend = idat + 12 + zlib_size;
+  std::memcpy(iend + 4, "IEND", 4);
+  sealChunk(iend, 0);
+  return png;
+}
+
+}  // namespace
+
+std::string encodePng(const cv::Mat& image, int level, PngFilter filter) {
+  checkImage(image);
+  if (level < 0 || level > 12) throw std::invalid_argument("encodePng: level must be 0 to 12");
+  thread_local std::vector<unsigned char> filtered, compressed;
+  filterRows(image, filter == PngFilter::kSub, filtered);
+  libdeflate_compressor* compressor = compressorFor(level);
+  compressed.resize(libdeflate_zlib_compress_bound(compressor, filtered.size()));
+  const std::size_t size =
+      libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), compressed.data(), compressed.size());
+  if (size == 0) throw std::runtime_error("encodePng: libdeflate could not compress the image");
+  return assemble(image, compressed.data(), size);
+}
+
+std::string encodePngRunLength(const cv::Mat& image) {
+  checkImage(image);
+  thread_local std::vector<unsigned char> scanlines, compressed;
+  filterRows(image, false, scanlines);
+  RunLengthDeflate(compressed).compress(scanlines.data(), scanlines.size());
+  return assemble(image, compressed.data(), compressed.size());
+}
+
+}  // namespace followsim
