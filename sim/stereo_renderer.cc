@@ -166,7 +166,26 @@ void StereoRenderer::draw(int which, bool segmentation) {
     if (!skip) scene_.geoms[kept++] = geom;
   }
   scene_.ngeom = kept;
-  const mjrRect viewport{0, 0, width_, height_};
+  mjrRect viewport{0, 0, width_, height_};
+  if (segmentation) {
+    // Outside every person's region the mask is background: render only their bounding
+    // rectangle. The frustum is narrowed to it (same pixels, fewer of them), and MuJoCo sets the
+    // horizontal extent from the viewport's aspect, which matches the rectangle's.
+    cv::Rect2d area;
+    for (const auto& r : regions) area |= cv::Rect2d(r.u0 - 2, r.v0 - 2, r.u1 - r.u0 + 4, r.v1 - r.v0 + 4);
+    const cv::Rect image(0, 0, width_, height_);
+    mask_rect_ = regions.empty() ? cv::Rect() : cv::Rect(area) & image;
+    if (mask_rect_.area() <= 0) return;
+    for (mjvGLCamera& cam : scene_.camera) {
+      const float s = (cam.frustum_top - cam.frustum_bottom) / static_cast<float>(height_);
+      const float top = cam.frustum_top;
+      cam.frustum_top = top - s * static_cast<float>(mask_rect_.y);
+      cam.frustum_bottom = top - s * static_cast<float>(mask_rect_.br().y);
+      cam.frustum_center += s * (0.5f * static_cast<float>(mask_rect_.x + mask_rect_.br().x) -
+                                 0.5f * static_cast<float>(width_));
+    }
+    viewport = mjrRect{0, 0, mask_rect_.width, mask_rect_.height};
+  }
   mjrContext& context = segmentation ? mask_context_ : context_;
   mjr_setBuffer(mjFB_OFFSCREEN, &context);
   mjr_render(viewport, &scene_, &context);
@@ -208,11 +227,14 @@ void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_
 }
 
 void StereoRenderer::renderInstances(cv::Mat& mask_left, cv::Mat* mask_right) {
-  const mjrRect viewport{0, 0, width_, height_};
   for (int c = 0; c < (mask_right ? 2 : 1); ++c) {
     cv::Mat& out = c == 0 ? mask_left : *mask_right;
+    out.create(height_, width_, CV_16U);
+    out.setTo(kBackgroundId);
     draw(c, true);
-    mjr_readPixels(rgb_.data(), nullptr, viewport, &mask_context_);
+    const cv::Rect& a = mask_rect_;
+    if (a.area() <= 0) continue;  // nobody in view
+    mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, a.width, a.height}, &mask_context_);
     // The colour of a pixel is its scene geom's segid + 1; map that to a person.
     int max_segid = 0;
     for (int g = 0; g < scene_.ngeom; ++g) max_segid = std::max(max_segid, scene_.geoms[g].segid);
@@ -223,12 +245,11 @@ void StereoRenderer::renderInstances(cv::Mat& mask_left, cv::Mat* mask_right) {
       const int person = world_.personOfGeom(geom.objid);
       if (person >= 0) segment_to_mask_[geom.segid + 1] = static_cast<unsigned short>(person + 1);
     }
-    out.create(height_, width_, CV_16U);
     const int n = static_cast<int>(segment_to_mask_.size());
-    for (int r = 0; r < height_; ++r) {
-      const unsigned char* src = rgb_.data() + 3 * (height_ - 1 - r) * width_;
-      auto* dst = out.ptr<unsigned short>(r);
-      for (int x = 0; x < width_; ++x) {
+    for (int r = 0; r < a.height; ++r) {
+      const unsigned char* src = rgb_.data() + 3 * (a.height - 1 - r) * a.width;
+      auto* dst = out.ptr<unsigned short>(a.y + r) + a.x;
+      for (int x = 0; x < a.width; ++x) {
         const int id = src[3 * x] | (src[3 * x + 1] << 8) | (src[3 * x + 2] << 16);
         dst[x] = id < n ? segment_to_mask_[id] : kBackgroundId;
       }

@@ -42,7 +42,9 @@ class StereoRenderer {
   void renderInstances(cv::Mat& mask_left, cv::Mat* mask_right);
 
  private:
-  // Updates the scene for camera `which` (0 left, 1 right), culls it, and renders it.
+  // Updates the scene for camera `which` (0 left, 1 right), culls it, and renders it. The mask
+  // pass renders only the image rectangle where people can be (mask_rect_, empty: none in view),
+  // into the corner of the buffer, by narrowing the camera's frustum to it.
   void draw(int which, bool segmentation);
 
   World& world_;
@@ -55,6 +57,7 @@ class StereoRenderer {
   std::vector<unsigned char> rgb_;
   std::vector<float> zbuffer_;
   std::vector<unsigned short> segment_to_mask_;
+  cv::Rect mask_rect_;
   double noise_sigma_ = 0, rate_hz_ = 15;
 };
 
