@@ -199,9 +199,12 @@ void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_
     const bool with_depth = c == 0 && depth_left;
     draw(c, false);
     mjr_readPixels(rgb_.data(), with_depth ? zbuffer_.data() : nullptr, viewport, &context_);
-    // OpenGL rows run bottom-up: flip once, here.
-    cv::flip(rgb, out, 0);
-    cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
+    // OpenGL rows run bottom-up and RGB: flip and swap in one pass, row by row.
+    out.create(height_, width_, CV_8UC3);
+    for (int r = 0; r < height_; ++r) {
+      cv::Mat dst = out.row(r);
+      cv::cvtColor(rgb.row(height_ - 1 - r), dst, cv::COLOR_RGB2BGR);
+    }
     if (noise_sigma_ > 0) {
       const auto tick = static_cast<std::int64_t>(std::llround(world_.time() * rate_hz_));
       addCameraNoise(out, noise_sigma_, cameraNoiseKey(world_.config().seed, tick, c));
