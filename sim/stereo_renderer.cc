@@ -169,8 +169,9 @@ void StereoRenderer::draw(int which, bool segmentation) {
   mjrRect viewport{0, 0, width_, height_};
   if (segmentation) {
     // Outside every person's region the mask is background: render only their bounding
-    // rectangle. The frustum is narrowed to it (same pixels, fewer of them), and MuJoCo sets the
-    // horizontal extent from the viewport's aspect, which matches the rectangle's.
+    // rectangle. The frustum is narrowed to it (the same pixels but for float rounding at the
+    // odd edge pixel, fewer of them), and MuJoCo sets the horizontal extent from the viewport's
+    // aspect, which matches the rectangle's.
     cv::Rect2d area;
     for (const auto& r : regions) area |= cv::Rect2d(r.u0 - 2, r.v0 - 2, r.u1 - r.u0 + 4, r.v1 - r.v0 + 4);
     const cv::Rect image(0, 0, width_, height_);

@@ -89,11 +89,21 @@ struct StereoPersonTracker::Impl {
     return {(u_px - K.cx) * z_m / K.fx, pelvisY(), z_m};
   }
 
-  // Range of the person in box: patches near expected_disparity (when > 0) or the dominant
-  // disparity otherwise. Returns false without a usable range.
-  bool measureRange(const StereoFrame& frame, const cv::Rect2d& box, double expected_z_m,
-                    double gate_m, double* z_m, double* ratio, int* samples_out,
-                    int* closer_out = nullptr, cv::Vec2d* support_out = nullptr) {
+  // What measureRange() read from a box's patches.
+  struct RangeReading {
+    bool valid = false;        // a usable range
+    double z_m = 0;            // of the person's centre
+    double ratio = 0;          // depth ratio R: share of the patches at that range (set when invalid too)
+    int samples = 0;           // textured, matched patches
+    int closer = 0;            // of them, nearer than the gate: an occluder (with a prediction only)
+    cv::Vec2d support{0, -1};  // columns the patches at the range span (lo > hi: too few of them)
+  };
+
+  // Range of the person in box: the tightest patch cluster within the gate around expected_z_m
+  // (when > 0), or the dominant disparity otherwise.
+  RangeReading measureRange(const StereoFrame& frame, const cv::Rect2d& box, double expected_z_m,
+                            double gate_m) {
+    RangeReading out;
     const cv::Rect2d region = depthRegion(box);
     double d_lo, d_hi;
     if (expected_z_m > 0) {
@@ -117,38 +127,36 @@ struct StereoPersonTracker::Impl {
       for (const auto& s : samples)
         if (std::abs(s.disparity_px - d_ref) <= tol) in_gate.push_back(s);
       a = dominantDisparity(in_gate, std::max(1.0, p.cluster_fraction * d_ref));
-      if (closer_out) {
-        *closer_out = 0;
-        for (const auto& s : samples) *closer_out += s.disparity_px > d_ref + tol;
-      }
+      for (const auto& s : samples) out.closer += s.disparity_px > d_ref + tol;
       a.samples = static_cast<int>(samples.size());
       a.ratio = samples.empty() ? 0 : static_cast<double>(a.inliers) / samples.size();
     } else {
       a = dominantDisparity(samples, 1.0);
     }
-    *ratio = a.ratio;
-    *samples_out = a.samples;
-    if (support_out && a.inliers >= 3) {
+    out.ratio = a.ratio;
+    out.samples = a.samples;
+    if (a.inliers >= 3) {
       const double tol = std::max(1.0, p.cluster_fraction * a.disparity_px);
-      (*support_out) = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+      out.support = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
       for (const auto& s : samples)
         if (std::abs(s.disparity_px - a.disparity_px) <= tol)
-          (*support_out) = {std::min((*support_out)[0], s.centre.x), std::max((*support_out)[1], s.centre.x)};
+          out.support = {std::min(out.support[0], s.centre.x), std::max(out.support[1], s.centre.x)};
     }
     if ((a.inliers >= 3 || (a.inliers >= 1 && 2 * a.inliers >= a.samples)) && a.disparity_px > 0) {
-      *z_m = fB() / a.disparity_px + p.surface_to_centre_m;
-      return true;
+      out.valid = true;
+      out.z_m = fB() / a.disparity_px + p.surface_to_centre_m;
+      return out;
     }
     // No textured patches at all: ask the region matcher, if it has an answer.
     if (samples.size() < 3) {
       const RegionRange rr = range.measure(frame, region);
       if (rr.valid && rr.depth_m > 0) {
-        *z_m = rr.depth_m + p.surface_to_centre_m;
-        *ratio = rr.confidence;
-        return true;
+        out.valid = true;
+        out.z_m = rr.depth_m + p.surface_to_centre_m;
+        out.ratio = rr.confidence;
       }
     }
-    return false;
+    return out;
   }
 
   // Follows the top of the shirt so that the box shrinks while the person squats.
@@ -202,12 +210,9 @@ struct StereoPersonTracker::Impl {
 
   void init(const StereoFrame& frame, const cv::Rect2d& box, const Odometry& odom) {
     const auto& K = calib.intrinsics;
-    double z = 0, ratio = 0;
-    int n = 0;
-    if (!measureRange(frame, box, 0, 0, &z, &ratio, &n)) {
-      // No stereo: range from the box height, assuming a default person.
-      z = K.fy * p.default_person_height_m / std::max(1.0, box.height);
-    }
+    const RangeReading r = measureRange(frame, box, 0, 0);
+    // Without stereo, the range from the box height, assuming a default person.
+    const double z = r.valid ? r.z_m : K.fy * p.default_person_height_m / std::max(1.0, box.height);
     const double u = box.x + 0.5 * box.width;
     person_height_m = box.y > 1 ? p.camera_height_m - (box.y - K.cy) * z / K.fy
                                 : p.default_person_height_m;
@@ -235,14 +240,16 @@ struct StereoPersonTracker::Impl {
 
   void evaluate(const StereoFrame& frame, const Odometry& odom, Candidate& c, double z_pred,
                 double gate_m, bool lost, double t_unseen) {
-    double z = 0, ratio = 0;
+    const RangeReading r = measureRange(frame, c.box, lost ? 0 : z_pred, gate_m);
+    c.support = r.support;
+    double z = r.z_m;
+    const double ratio = r.ratio;
     bool bearing_only = false;
-    int n = 0, closer = 0;
-    if (!measureRange(frame, c.box, lost ? 0 : z_pred, gate_m, &z, &ratio, &n, &closer, &c.support)) {
+    if (!r.valid) {
       // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
       // the predicted range, only while the track is fresh and when nothing nearer stands in
       // the box (an occluder).
-      if (lost || t_unseen > p.bearing_only_after_s || closer > std::max(1, n / 4)) return;
+      if (lost || t_unseen > p.bearing_only_after_s || r.closer > std::max(1, r.samples / 4)) return;
       bearing_only = true;
       z = z_pred;
     }
