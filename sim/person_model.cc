@@ -136,15 +136,12 @@ std::string num(double v) {
 
 std::string vec(const Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
-std::string rgba(const Vector3d& c) {
-  return fmt::format("{} {} {} 1", num(std::clamp(c.x(), 0.0, 1.0)), num(std::clamp(c.y(), 0.0, 1.0)),
-                     num(std::clamp(c.z(), 0.0, 1.0)));
-}
-
 std::string rgb(const Vector3d& c) {
   return fmt::format("{} {} {}", num(std::clamp(c.x(), 0.0, 1.0)), num(std::clamp(c.y(), 0.0, 1.0)),
                      num(std::clamp(c.z(), 0.0, 1.0)));
 }
+
+std::string rgba(const Vector3d& c) { return rgb(c) + " 1"; }
 
 }  // namespace
 

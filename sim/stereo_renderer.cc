@@ -262,10 +262,6 @@ void StereoRenderer::renderInstances(cv::Mat& mask_left, cv::Mat* mask_right) {
   throwIfMujocoFailed("rendering the instance masks");
 }
 
-}  // namespace followsim
-
-namespace followsim {
-
 namespace {
 // splitmix64 (Steele, Lea and Flood 2014): a full-period 64-bit generator of plain integer steps.
 std::uint64_t splitmix64(std::uint64_t& state) {

@@ -41,12 +41,6 @@ double closedLoop(const ScenarioSpec& spec, int frames, const std::string& track
   return r.ticks.size() / r.cost.wall_s;
 }
 
-double meanOf(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0 : s / v.size();
-}
-
 int bench(const BenchArgs& args) {
   const ScenarioSpec spec = loadScenario(args.scenario);
   std::vector<double> render_fps, loop_fps;

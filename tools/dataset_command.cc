@@ -112,18 +112,13 @@ int dataset(const DatasetArgs& args) {
       // Where the export's time goes, mean ms per tick; "dataset" is the recorder's onTick (labels,
       // handing the frame to the writers, and waiting while their queue is full).
       const StageTimes& st = result.cost.stages;
-      auto mean = [](const std::vector<double>& v) {
-        double sum = 0;
-        for (double x : v) sum += x;
-        return v.empty() ? 0.0 : sum / v.size();
-      };
-      const double stages = mean(st.physics_ms) + mean(st.render_ms) + mean(st.ground_truth_ms) +
-                            mean(st.tracker_ms) + mean(st.controller_ms);
+      const double stages = meanOf(st.physics_ms) + meanOf(st.render_ms) + meanOf(st.ground_truth_ms) +
+                            meanOf(st.tracker_ms) + meanOf(st.controller_ms);
       std::cout << fmt::format(
           "  bench: ms/tick: physics {:.2f}, colour+depth {:.2f}, masks+labels {:.2f}, tracker {:.2f}, "
           "controller {:.2f}, dataset {:.2f}, final drain {:.2f}; total {:.2f}\n",
-          mean(st.physics_ms), mean(st.render_ms), mean(st.ground_truth_ms), mean(st.tracker_ms),
-          mean(st.controller_ms), mean(st.tick_ms) - stages,
+          meanOf(st.physics_ms), meanOf(st.render_ms), meanOf(st.ground_truth_ms), meanOf(st.tracker_ms),
+          meanOf(st.controller_ms), meanOf(st.tick_ms) - stages,
           1000 * (export_s - result.cost.wall_s) / std::max<std::size_t>(1, result.ticks.size()),
           1000 * export_s / std::max<std::size_t>(1, result.ticks.size()));
     }

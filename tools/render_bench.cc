@@ -27,4 +27,10 @@ double renderOnlyPairsPerSecond(const ScenarioSpec& spec, int frames) {
   return frames / render_s;
 }
 
+double meanOf(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / v.size();
+}
+
 }  // namespace followsim::tools

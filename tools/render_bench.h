@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "scenarios/spec.h"
 
 namespace followsim::tools {
@@ -7,5 +9,8 @@ namespace followsim::tools {
 // Stereo pairs per second of the colour renders alone: both images of the scenario's scene as
 // it plays (people walking, robot standing), `frames` ticks; only the render calls are timed.
 double renderOnlyPairsPerSecond(const ScenarioSpec& spec, int frames);
+
+// Mean of per-tick stage times (0 for none), as the benchmarks print them.
+double meanOf(const std::vector<double>& v);
 
 }  // namespace followsim::tools

@@ -184,9 +184,6 @@ std::vector<SearchHit> AppearanceModel::search(const cv::Rect2d& box, int max_sh
   return hits;
 }
 
-}  // namespace followsim
-
-namespace followsim {
 
 double AppearanceModel::likelihood(const cv::Rect2d& box) const {
   if (w_up_.empty() || bin_image_.empty()) return 0;

@@ -187,8 +187,7 @@ struct StereoPersonTracker::Impl {
   // frame has nothing to measure there.
   // support: columns spanned by patches at the person's range; the silhouette reaches at most
   // depth_support_margin_m beyond them (a neighbour in similar colours is not the person).
-  cv::Rect2d visibleWidth(const cv::Rect2d& box, double u_px, double z_m,
-                          cv::Vec2d support = {0, -1}) const {
+  cv::Rect2d visibleWidth(const cv::Rect2d& box, double u_px, double z_m, cv::Vec2d support) const {
     const double fx = calib.intrinsics.fx;
     double left = 0, right = 0;
     if (!appearance.silhouetteExtent(u_px, box.y, box.br().y, 0.5 * fx * p.core_width_m / z_m,

@@ -46,8 +46,12 @@ TEST(ChallengeSet, StereoTrackerMeetsTheIssueTargetsOnAverage) {
     success += t["success_50"].get<double>();
     ++runs;
     EXPECT_EQ(t["id_switches"].get<int>(), 0) << name;
-    if (!t["reacquire_max_s"].is_null()) EXPECT_LE(t["reacquire_max_s"].get<double>(), 1.0) << name;
-    if (must_pass.count(name)) EXPECT_TRUE(m["passed"].get<bool>()) << name << " no longer passes";
+    if (!t["reacquire_max_s"].is_null()) {
+      EXPECT_LE(t["reacquire_max_s"].get<double>(), 1.0) << name;
+    }
+    if (must_pass.count(name)) {
+      EXPECT_TRUE(m["passed"].get<bool>()) << name << " no longer passes";
+    }
   }
   ASSERT_EQ(runs, 9);
   EXPECT_GE(precision / runs, 0.99);
