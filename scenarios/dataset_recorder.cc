@@ -16,6 +16,13 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#ifdef __linux__
+#include <pthread.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include "scenarios/metrics.h"
 #include "scenarios/recorders.h"
 #include "sim/world.h"
@@ -141,6 +148,13 @@ struct DatasetRecorder::Writers {
   }
 
   void work() {
+#ifdef __linux__
+    // Below the loop's threads (and llvmpipe's): encoding is not on the loop's critical path, so
+    // it should take the cores only when rendering and tracking leave them idle. The queue's
+    // bound still makes the loop wait when the writers fall behind.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kWriterNice);
+    pthread_setname_np(pthread_self(), "dataset-writer");
+#endif
     std::unique_lock lock(mutex);
     for (;;) {
       wake.wait(lock, [&] { return stopping || !jobs.empty(); });
@@ -192,6 +206,7 @@ struct DatasetRecorder::Writers {
   }
 
   static constexpr std::size_t kMaxFreeBuffers = 64;
+  static constexpr int kWriterNice = 10;
   std::size_t capacity;
   std::mutex mutex;
   std::condition_variable wake, room, idle;

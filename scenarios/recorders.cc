@@ -317,6 +317,7 @@ void writeCostJson(const RunResult& result, const fs::path& file) {
                  {"render", stageJson(c.stages.render_ms)},
                  {"ground_truth", stageJson(c.stages.ground_truth_ms)},
                  {"tracker", stageJson(c.stages.tracker_ms)},
+                 {"tracker_wait", stageJson(c.stages.tracker_wait_ms)},
                  {"controller", stageJson(c.stages.controller_ms)},
                  {"tick", stageJson(c.stages.tick_ms)}};
   auto out = openOrThrow(file);

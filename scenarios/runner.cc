@@ -4,6 +4,8 @@
 #include <cmath>
 #include <deque>
 #include <fmt/format.h>
+#include <future>
+#include <optional>
 
 #include "control/follower.h"
 #include "sim/egl_context.h"
@@ -138,6 +140,27 @@ RunResult Runner::run() {
     s.renderer.renderColour(frame.left, frame.right, want_depth ? &depth : nullptr);
     times.render_ms.push_back(msSince(t0));
 
+    // The tracker sees the frame of `delay` ticks ago, with the odometry of that moment. Once it
+    // has started it needs nothing of this tick's labels (but the oracle, which reads them), so
+    // it then runs on its own thread while this one makes the masks and labels.
+    const Odometry odom = world.odometry();
+    pending.push_back({frame, odom});
+    std::optional<DelayedFrame> delayed;
+    if (static_cast<std::int64_t>(pending.size()) > delay) {
+      delayed = std::move(pending.front());
+      pending.pop_front();
+    }
+    double tracker_ms = 0;
+    auto run_tracker = [&] {
+      const auto t_start = Clock::now();
+      TargetEstimate estimate = s.tracker->update(delayed->frame, delayed->odom);
+      tracker_ms = msSince(t_start);
+      return estimate;
+    };
+    std::future<TargetEstimate> tracking;
+    if (delayed && tracker_started && options_.tracker_thread && !s.tracker->readsGroundTruth())
+      tracking = std::async(std::launch::async, run_tracker);
+
     t0 = Clock::now();
     s.renderer.renderInstances(mask_left, want_right_mask ? &mask_right : nullptr);
     rec.people = labelPeople(world, mask_left, mask_right);
@@ -151,7 +174,6 @@ RunResult Runner::run() {
     s.truth_by_index.push_back(truth);
     times.ground_truth_ms.push_back(msSince(t0));
 
-    const Odometry odom = world.odometry();
     const Pose2 pose = world.robotPose();
     rec.robot_W = {pose.x_m, pose.y_m, pose.yaw_rad};
     rec.odom = odom;
@@ -161,31 +183,28 @@ RunResult Runner::run() {
     for (const auto& p : rec.people)
       rec.nearest_person_m = std::min(rec.nearest_person_m, (p.p_W_pelvis.head<2>() - robot_xy).norm());
 
-    // The tracker sees the frame of `delay` ticks ago, with the odometry of that moment.
     t0 = Clock::now();
-    pending.push_back({frame, odom});
     TargetInRobot target_R;
-    if (static_cast<std::int64_t>(pending.size()) > delay) {
-      const DelayedFrame delayed = std::move(pending.front());
-      pending.pop_front();
-      const TargetTruth& seen_truth = s.truth_by_index[delayed.frame.index];
+    if (delayed) {
+      const TargetTruth& seen_truth = s.truth_by_index[delayed->frame.index];
       if (!tracker_started && seen_truth.in_view && seen_truth.visible_fraction >= kInitVisibleFraction) {
-        s.tracker->init(delayed.frame, seen_truth.box, delayed.odom);
+        s.tracker->init(delayed->frame, seen_truth.box, delayed->odom);
         tracker_started = true;
       }
       if (tracker_started) {
         rec.tracker_ran = true;
-        rec.estimate = s.tracker->update(delayed.frame, delayed.odom);
+        rec.estimate = tracking.valid() ? tracking.get() : run_tracker();
         target_R.seen = rec.estimate.seen;
         target_R.has_position = rec.estimate.has_position;
         target_R.confidence = rec.estimate.confidence;
         target_R.state = rec.estimate.state;
         if (rec.estimate.has_position)
           target_R.p_RT = moveWithOdometry(cameraToRobot(rec.estimate.p_CT, world.leftCamera_R()),
-                                           delayed.odom, odom);
+                                           delayed->odom, odom);
       }
     }
-    times.tracker_ms.push_back(msSince(t0));
+    times.tracker_ms.push_back(tracker_ms);
+    times.tracker_wait_ms.push_back(msSince(t0));
 
     t0 = Clock::now();
     command = s.follower.step(target_R, odom, tick_s);

@@ -22,6 +22,9 @@ struct RunOptions {
   std::string tracker;                  // overrides the scenario's tracker when not empty
   std::optional<std::uint64_t> seed;    // overrides the scenario's seed
   double stop_at_s = -1;                // end the run early at this time (< 0: full duration)
+  // Run the tracker on a thread of its own, beside the masks and labels of the same tick (its
+  // results are the same either way; false puts it back in line, for tests and profiling).
+  bool tracker_thread = true;
 };
 
 // What observers see at one tick; the references are valid during the call only.
@@ -46,8 +49,10 @@ class RunObserver {
 };
 
 // Wall-clock cost of a run, per stage; never part of the deterministic outputs.
+// tracker_ms is the tracker's own time; it runs beside the ground truth (RunOptions::
+// tracker_thread), so the loop waits only tracker_wait_ms for it after the labels are done.
 struct StageTimes {
-  std::vector<double> physics_ms, render_ms, ground_truth_ms, tracker_ms, controller_ms, tick_ms;
+  std::vector<double> physics_ms, render_ms, ground_truth_ms, tracker_ms, tracker_wait_ms, controller_ms, tick_ms;
 };
 struct RunCost {
   StageTimes stages;

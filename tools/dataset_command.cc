@@ -110,15 +110,16 @@ int dataset(const DatasetArgs& args) {
           labelled, frames_written, render, labelled / render, spec.scene.camera.width,
           spec.scene.camera.height, result.cost.gl_renderer);
       // Where the export's time goes, mean ms per tick; "dataset" is the recorder's onTick (labels,
-      // handing the frame to the writers, and waiting while their queue is full).
+      // handing the frame to the writers, and waiting while their queue is full). The tracker runs
+      // beside the masks and labels: the loop waits only "waited" for it.
       const StageTimes& st = result.cost.stages;
       const double stages = meanOf(st.physics_ms) + meanOf(st.render_ms) + meanOf(st.ground_truth_ms) +
-                            meanOf(st.tracker_ms) + meanOf(st.controller_ms);
+                            meanOf(st.tracker_wait_ms) + meanOf(st.controller_ms);
       std::cout << fmt::format(
-          "  bench: ms/tick: physics {:.2f}, colour+depth {:.2f}, masks+labels {:.2f}, tracker {:.2f}, "
+          "  bench: ms/tick: physics {:.2f}, colour+depth {:.2f}, masks+labels {:.2f}, tracker {:.2f} (waited {:.2f}), "
           "controller {:.2f}, dataset {:.2f}, final drain {:.2f}; total {:.2f}\n",
           meanOf(st.physics_ms), meanOf(st.render_ms), meanOf(st.ground_truth_ms), meanOf(st.tracker_ms),
-          meanOf(st.controller_ms), meanOf(st.tick_ms) - stages,
+          meanOf(st.tracker_wait_ms), meanOf(st.controller_ms), meanOf(st.tick_ms) - stages,
           1000 * (export_s - result.cost.wall_s) / std::max<std::size_t>(1, result.ticks.size()),
           1000 * export_s / std::max<std::size_t>(1, result.ticks.size()));
     }

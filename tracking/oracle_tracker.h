@@ -26,6 +26,7 @@ class OracleTracker : public Tracker {
   explicit OracleTracker(const TrackerContext& context);
 
   std::string name() const override { return "oracle"; }
+  bool readsGroundTruth() const override { return true; }
 
  protected:
   // Restarts the random stream from the seed, so init + the same updates repeat exactly.

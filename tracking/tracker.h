@@ -25,6 +25,8 @@ class Tracker {
   TargetEstimate update(const StereoFrame& frame, const Odometry& odom);
 
   virtual std::string name() const = 0;
+  // Whether update() reads the frame's ground truth (TrackerContext::truth): the oracle only.
+  virtual bool readsGroundTruth() const { return false; }
 
  protected:
   virtual void doInit(const StereoFrame& frame, const cv::Rect2d& initial_box,

@@ -70,6 +70,39 @@ TEST(Runner, LightEventDimsTheImagesFromItsTime) {
   EXPECT_FALSE(rec.saw_depth) << "depth is read back only when an observer asks for it";
 }
 
+// Past its start the tracker runs on its own thread, beside the masks and labels of the same
+// tick: it must give what it gives in line, tick by tick (a tracker that read buffers being
+// written, or whose result came a tick late, would not).
+TEST(Runner, TrackerOnItsOwnThreadGivesTheEstimatesOfOneInLine) {
+  ScenarioSpec spec = parseScenario(kScenario, "runner_test.yaml");
+  spec.tracker.type = "stereo";
+  spec.scene.camera.latency_ms = 0;  // the frame the tracker reads is the one being labelled
+  std::vector<std::vector<TickRecord>> runs;
+  for (bool own_thread : {false, true}) {
+    RunOptions options;
+    options.tracker_thread = own_thread;
+    Runner runner(spec, options);
+    Recorder rec;
+    runner.addObserver(rec);
+    runner.run();
+    runs.push_back(rec.ticks);
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  int seen = 0;
+  for (std::size_t k = 0; k < runs[0].size(); ++k) {
+    const TargetEstimate& a = runs[0][k].estimate;
+    const TargetEstimate& b = runs[1][k].estimate;
+    seen += runs[0][k].tracker_ran && a.seen;
+    EXPECT_EQ(runs[0][k].tracker_ran, runs[1][k].tracker_ran) << "tick " << k;
+    EXPECT_EQ(a.seen, b.seen) << "tick " << k;
+    EXPECT_EQ(a.box, b.box) << "tick " << k;
+    EXPECT_EQ(a.p_CT, b.p_CT) << "tick " << k;
+    EXPECT_EQ(runs[0][k].command.v_mps, runs[1][k].command.v_mps) << "tick " << k;
+    EXPECT_EQ(runs[0][k].command.omega_radps, runs[1][k].command.omega_radps) << "tick " << k;
+  }
+  EXPECT_GT(seen, 20) << "the stereo tracker should see the target on most of the 31 ticks";
+}
+
 TEST(Runner, StopAtEndsTheRunEarly) {
   const ScenarioSpec spec = parseScenario(kScenario, "runner_test.yaml");
   RunOptions options;
