@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -81,6 +82,10 @@ int dataset(const DatasetArgs& args) {
     options.software_version = FOLLOWSIM_VERSION;
     options.tracker = args.tracker;
     options.randomization = randomization;
+    // Render-only is timed just before and just after the export, and the two averaged: on a
+    // shared machine the speed drifts, and one measurement on one side would carry the drift.
+    const int render_frames = std::clamp(static_cast<int>(spec.duration_s * spec.scene.camera.rate_hz), 1, 150);
+    const double render_before = args.bench ? renderOnlyPairsPerSecond(spec, render_frames) : 0;
     RunOptions run_options;
     run_options.tracker = args.tracker;
     Runner runner(spec, run_options);
@@ -103,12 +108,13 @@ int dataset(const DatasetArgs& args) {
     recorder_owner.reset();
     if (args.bench) {
       const double labelled = result.ticks.size() / export_s;
-      const double render = renderOnlyPairsPerSecond(spec, static_cast<int>(std::min<std::size_t>(result.ticks.size(), 150)));
+      const double render_after = renderOnlyPairsPerSecond(spec, render_frames);
+      const double render = 0.5 * (render_before + render_after);
       std::cout << fmt::format(
           "  bench: labelled export {:.1f} ticks/s (each tick labelled, {} frames written), render-only {:.1f} "
-          "stereo pairs/s, ratio {:.2f} ({}x{}, {})\n",
-          labelled, frames_written, render, labelled / render, spec.scene.camera.width,
-          spec.scene.camera.height, result.cost.gl_renderer);
+          "stereo pairs/s (before {:.1f}, after {:.1f}), ratio {:.2f} ({}x{}, {})\n",
+          labelled, frames_written, render, render_before, render_after, labelled / render,
+          spec.scene.camera.width, spec.scene.camera.height, result.cost.gl_renderer);
       // Where the export's time goes, mean ms per tick; "dataset" is the recorder's onTick (labels,
       // handing the frame to the writers, and waiting while their queue is full). The tracker runs
       // beside the masks and labels: the loop waits only "waited" for it.

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,27 @@ TEST_F(DatasetCommand, UnwritableOutputFailsWithExitTwoNamingTheFolder) {
   const Result r = runFollowsim("dataset " + scenario("seq").string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
+}
+
+TEST_F(DatasetCommand, BenchPrintsTheRatioOfTheExportToRenderOnlyTimedOnBothSides) {
+  const Result r = runFollowsim("dataset " + scenario("seq").string() + " --out " + (dir_ / "out").string() +
+                                " --bench");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  double labelled = 0, render = 0, before = 0, after = 0, ratio = 0;
+  const auto at = r.output.find("bench: labelled export");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + at,
+                        "bench: labelled export %lf ticks/s (each tick labelled, %*d frames written), render-only "
+                        "%lf stereo pairs/s (before %lf, after %lf), ratio %lf",
+                        &labelled, &render, &before, &after, &ratio),
+            5)
+      << r.output;
+  EXPECT_GT(labelled, 0);
+  EXPECT_GT(before, 0);
+  EXPECT_GT(after, 0);
+  EXPECT_NEAR(render, 0.5 * (before + after), 0.1);
+  EXPECT_NEAR(ratio, labelled / render, 0.01);
+  EXPECT_NE(r.output.find("(waited"), std::string::npos) << r.output;
 }
 
 TEST_F(DatasetCommand, EvalOfTheGroundTruthAgainstItselfIsPerfect) {
