@@ -263,6 +263,7 @@ void DatasetRecorder::onStart(const ScenarioSpec& spec, const World& world) {
                {"first_frame_number", 1},
                {"frame_to_tick", "tick = (frame - 1) * every"}};
   if (!options_.randomization.is_null()) manifest_["randomization"] = options_.randomization;
+  if (!options_.sweep.is_null()) manifest_["sweep"] = options_.sweep;
   writeManifest(false);
 }
 

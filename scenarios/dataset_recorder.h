@@ -20,8 +20,9 @@
 //                                visible fraction is below kVisibleFraction (scenarios/metrics.h,
 //                                as the closed-loop metrics score it); absent.txt: 1 on those lines
 //   manifest.json                scenario, file, seed, software version, frames, every, tracker,
-//                                complete (false until the run has finished), and with
-//                                `--randomize` what was drawn ("randomization", randomize.h)
+//                                complete (false until the run has finished), with
+//                                `--randomize` what was drawn ("randomization", randomize.h),
+//                                and for a sweep's variant its parameters ("sweep", sweep.h)
 //
 // Per person in labels/N.json: id, mask_id, target, visible_fraction, occluded, truncated,
 // box_left / box_right (visible boxes from the masks, [x, y, w, h], null when not seen),
@@ -69,6 +70,9 @@ struct DatasetOptions {
   // What domain randomization drew (scenarios/randomize.h), recorded in the manifest as
   // "randomization"; null (the default) for a scene as the scenario describes it.
   nlohmann::json randomization;
+  // The sweep variant's parameters (scenarios/sweep.h), recorded in the manifest as "sweep";
+  // null for a scenario file without sweep:.
+  nlohmann::json sweep;
 };
 
 // Full (amodal) box of person `person` in camera `which` (0 left, 1 right): the bounding box of

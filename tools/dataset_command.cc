@@ -1,7 +1,8 @@
-// followsim dataset: labelled synthetic stereo sequences, one folder per scenario
-// (layout in scenarios/dataset_recorder.h). --shard I/N takes the scenarios at positions
-// I, I + N, I + 2N, ... (0-based) of the list as given, so N processes with I = 0..N-1 split a
-// list without overlap. --bench adds frames/s of the export and of render-only on the same scene.
+// followsim dataset: labelled synthetic stereo sequences, one folder per scenario, and one per
+// variant of a scenario file with a sweep: (layout in scenarios/dataset_recorder.h). --shard I/N
+// takes the sequences at positions I, I + N, I + 2N, ... (0-based) of that list (files as given,
+// each file's variants in expansion order), so N processes with I = 0..N-1 split it without
+// overlap. --bench adds frames/s of the export and of render-only on the same scene.
 // --randomize draws each scene's look (scenarios/randomize.h) from the seed (--seed, else the
 // scenario's) and records the draws in the manifest.
 
@@ -20,6 +21,7 @@
 #include "scenarios/recorders.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
+#include "scenarios/sweep.h"
 #include "tools/commands.h"
 #include "tools/regress_suite.h"
 #include "tools/render_bench.h"
@@ -46,27 +48,38 @@ struct DatasetArgs {
 };
 
 int dataset(const DatasetArgs& args) {
-  std::vector<std::string> chosen = args.scenarios;
-  if (!args.shard.empty()) {
+  // Every file is expanded into its sweep's variants (one sequence each, named
+  // "<name>@<params>"), validated, and the names checked unique before anything is written.
+  struct Sequence {
+    ScenarioSpec spec;
+    std::string file;
+    nlohmann::json sweep;  // the variant's parameters; null for a file without sweep:
+  };
+  std::vector<Sequence> all;
+  for (const auto& file : args.scenarios)
+    for (SweepVariant& v : loadScenarioRuns(file)) {
+      if (args.seed >= 0 && v.params.contains("seed"))
+        throw std::invalid_argument(fmt::format(
+            "--seed {} would replace the seeds that {} sweeps over: give one or the other", args.seed, file));
+      all.push_back({std::move(v.spec), file, std::move(v.params)});
+    }
+  std::vector<Sequence> sequences;
+  if (args.shard.empty()) {
+    sequences = std::move(all);
+  } else {
     const Shard shard = parseShard(args.shard);
-    chosen.clear();
-    for (std::size_t k = static_cast<std::size_t>(shard.index); k < args.scenarios.size();
-         k += static_cast<std::size_t>(shard.count))
-      chosen.push_back(args.scenarios[k]);
+    for (std::size_t k = static_cast<std::size_t>(shard.index); k < all.size(); k += static_cast<std::size_t>(shard.count))
+      sequences.push_back(std::move(all[k]));
   }
-  // Every scenario is validated, and names checked unique, before anything is written.
-  std::vector<ScenarioSpec> specs;
   std::set<std::string> names;
-  for (const auto& file : chosen) {
-    specs.push_back(loadScenario(file));
-    if (!names.insert(specs.back().name).second)
+  for (const auto& q : sequences)
+    if (!names.insert(q.spec.name).second)
       throw std::invalid_argument(fmt::format("two scenarios are named '{}' ({}): their sequences would share a folder",
-                                              specs.back().name, file));
-  }
+                                              q.spec.name, q.file));
   if (args.every < 1) throw std::invalid_argument(fmt::format("--every {} must be at least 1", args.every));
   prepareOutputDir(args.out);
 
-  for (auto& spec : specs) {
+  for (auto& [spec, file, sweep] : sequences) {
     // --seed replaces the scenario's seed (for everything drawn from it, as `run --seed` does);
     // --randomize then draws the scene's look from that seed.
     if (args.seed >= 0) spec.scene.seed = static_cast<std::uint64_t>(args.seed);
@@ -82,6 +95,7 @@ int dataset(const DatasetArgs& args) {
     options.software_version = FOLLOWSIM_VERSION;
     options.tracker = args.tracker;
     options.randomization = randomization;
+    options.sweep = sweep;
     // Render-only is timed just before and just after the export, and the two averaged: on a
     // shared machine the speed drifts, and one measurement on one side would carry the drift.
     const int render_frames = std::clamp(static_cast<int>(spec.duration_s * spec.scene.camera.rate_hz), 1, 150);

@@ -97,6 +97,46 @@ TEST_F(DatasetCommand, ShardTakesEveryNthScenarioFromI) {
   EXPECT_NE(bad.output.find("--shard"), std::string::npos) << bad.output;
 }
 
+// The data come from the same files the regressions run: a sweep file is one sequence per
+// variant, named and recorded as regress names them, and shards split the variants.
+TEST_F(DatasetCommand, SweepFileGivesOneSequencePerVariantWithItsParameters) {
+  const fs::path file = dir_ / "sw.yaml";
+  std::ofstream(file) << scenarioText("sw") << "sweep:\n  seed: [5, 6]\n  speed_scale: [0.8, 1.2]\n";
+  const Result r = runFollowsim("dataset " + file.string() + " --every 5 --out " + (dir_ / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  int sequences = 0;
+  for (int seed : {5, 6})
+    for (const char* speed : {"0.8", "1.2"}) {
+      const std::string name = "sw@seed=" + std::to_string(seed) + ",speed_scale=" + speed;
+      const fs::path manifest = dir_ / "out" / name / "manifest.json";
+      ASSERT_TRUE(fs::is_regular_file(manifest)) << name << "\n" << r.output;
+      const auto m = readJson(manifest);
+      EXPECT_EQ(m["scenario"], name);
+      EXPECT_EQ(m["seed"], seed);
+      EXPECT_EQ(m["sweep"]["seed"], seed);
+      EXPECT_DOUBLE_EQ(m["sweep"]["speed_scale"].get<double>(), std::stod(speed));
+      EXPECT_EQ(m["complete"], true);
+      ++sequences;
+    }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "out"), fs::directory_iterator()), sequences);
+
+  const Result shard = runFollowsim("dataset " + file.string() + " --every 5 --shard 1/2 --out " +
+                                    (dir_ / "shard").string());
+  ASSERT_EQ(shard.exit_code, 0) << shard.output;
+  EXPECT_TRUE(fs::exists(dir_ / "shard" / "sw@seed=5,speed_scale=1.2"));
+  EXPECT_TRUE(fs::exists(dir_ / "shard" / "sw@seed=6,speed_scale=1.2"));
+  EXPECT_FALSE(fs::exists(dir_ / "shard" / "sw@seed=5,speed_scale=0.8"));
+}
+
+TEST_F(DatasetCommand, SeedOverASweepOfSeedsIsRefusedNamingTheFile) {
+  const fs::path file = dir_ / "sw.yaml";
+  std::ofstream(file) << scenarioText("sw") << "sweep:\n  seed: [5, 6]\n";
+  const Result r = runFollowsim("dataset " + file.string() + " --seed 3 --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 TEST_F(DatasetCommand, UnwritableOutputFailsWithExitTwoNamingTheFolder) {
   // A file where a folder should be: fails for every user, root included.
   std::ofstream(dir_ / "file_in_the_way") << "x";
