@@ -104,6 +104,11 @@ std::vector<SweepVariant> loadScenarioRuns(const std::filesystem::path& file) {
   return expandSweep(loadScenarioAsWritten(file), file.stem().string());
 }
 
+ScenarioSpec loadScenarioVariant(const std::filesystem::path& file, const std::string& which) {
+  if (which.empty()) return loadScenario(file);
+  return findVariant(loadScenarioRuns(file), which).spec;
+}
+
 const SweepVariant& findVariant(const std::vector<SweepVariant>& variants, const std::string& which) {
   for (const auto& v : variants)
     if (v.name == which || (!v.suffix.empty() && v.suffix == which)) return v;

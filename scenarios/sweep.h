@@ -37,6 +37,10 @@ std::vector<SweepVariant> loadScenarioRuns(const std::filesystem::path& file);
 // in expansion order. Throws std::invalid_argument listing the variants when none matches.
 const SweepVariant& findVariant(const std::vector<SweepVariant>& variants, const std::string& which);
 
+// The spec of `file`'s variant `which` (as findVariant takes it); the first variant when `which`
+// is empty, as loadScenario. For the tools that run one scenario (run, snapshot, bench).
+ScenarioSpec loadScenarioVariant(const std::filesystem::path& file, const std::string& which);
+
 // The first variant's spec (the spec itself without sweep:); what loadScenario returns.
 ScenarioSpec firstVariant(const ScenarioSpec& base);
 

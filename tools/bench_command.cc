@@ -11,6 +11,7 @@
 
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
+#include "scenarios/sweep.h"
 #include "tools/commands.h"
 #include "tools/render_bench.h"
 
@@ -20,6 +21,7 @@ namespace {
 
 struct BenchArgs {
   std::string scenario;
+  std::string variant;  // of a sweep file (scenarios/sweep.h): name, suffix after '@', or index
   int frames = 150;
   int repeats = 3;
   std::string tracker = "oracle";
@@ -42,7 +44,7 @@ double closedLoop(const ScenarioSpec& spec, int frames, const std::string& track
 }
 
 int bench(const BenchArgs& args) {
-  const ScenarioSpec spec = loadScenario(args.scenario);
+  const ScenarioSpec spec = loadScenarioVariant(args.scenario, args.variant);
   std::vector<double> render_fps, loop_fps;
   RunCost cost;
   for (int r = 0; r < args.repeats; ++r) {
@@ -83,6 +85,8 @@ void registerBench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Render-only stereo pairs/s against closed-loop ticks/s");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
+  cmd->add_option("--variant", args->variant,
+                  "of a sweep file: the variant (full name, the part after '@', or its index); default the first");
   cmd->add_option("--frames", args->frames, "ticks per measurement")->check(CLI::PositiveNumber);
   cmd->add_option("--repeats", args->repeats, "measurements of each, alternating")->check(CLI::PositiveNumber);
   cmd->add_option("--tracker", args->tracker, "tracker for the closed loop");

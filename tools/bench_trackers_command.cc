@@ -14,6 +14,7 @@
 
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
+#include "scenarios/sweep.h"
 #include "tools/commands.h"
 #include "tracking/tracker.h"
 
@@ -23,6 +24,7 @@ namespace {
 
 struct BenchTrackersArgs {
   std::string scenario;
+  std::string variant;  // of a sweep file (scenarios/sweep.h): name, suffix after '@', or index
   int frames = 120;
   std::string trackers = "stereo,kcf,csrt";
   std::string json;
@@ -57,7 +59,7 @@ double percentile(std::vector<double> v, double q) {
 }
 
 int benchTrackers(const BenchTrackersArgs& args) {
-  const ScenarioSpec spec = loadScenario(args.scenario);
+  const ScenarioSpec spec = loadScenarioVariant(args.scenario, args.variant);
   RunOptions options;
   options.tracker = "oracle";
   options.stop_at_s = args.frames / spec.scene.camera.rate_hz;
@@ -117,6 +119,8 @@ void registerBenchTrackers(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench-trackers",
                                  "Milliseconds per stereo pair of each tracker on the same frames, one core");
   cmd->add_option("scenario", args->scenario, "scenario YAML file whose frames are recorded")->required();
+  cmd->add_option("--variant", args->variant,
+                  "of a sweep file: the variant (full name, the part after '@', or its index); default the first");
   cmd->add_option("--frames", args->frames, "camera ticks to record")->check(CLI::PositiveNumber);
   cmd->add_option("--trackers", args->trackers, "comma-separated tracker names");
   cmd->add_option("--json", args->json, "also write the figures to this JSON file");

@@ -5,6 +5,7 @@
 #include "scenarios/recorders.h"
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
+#include "scenarios/sweep.h"
 #include "tools/commands.h"
 
 namespace followsim::tools {
@@ -12,13 +13,14 @@ namespace followsim::tools {
 namespace {
 struct SnapshotArgs {
   std::string scenario;
+  std::string variant;  // of a sweep file (scenarios/sweep.h): name, suffix after '@', or index
   double at_s = 0;
   std::string out;
   std::string tracker;
 };
 
 int snapshot(const SnapshotArgs& args) {
-  const ScenarioSpec spec = loadScenario(args.scenario);
+  const ScenarioSpec spec = loadScenarioVariant(args.scenario, args.variant);
   if (args.at_s < 0 || args.at_s > spec.duration_s)
     throw std::invalid_argument(fmt::format("--at {} s lies outside the scenario's 0..{} s",
                                             args.at_s, spec.duration_s));
@@ -42,6 +44,8 @@ void registerSnapshot(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "snapshot", "Write the stereo pair, depth, instance mask, labels and calibration at time T");
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
+  cmd->add_option("--variant", args->variant,
+                  "of a sweep file: the variant (full name, the part after '@', or its index); default the first");
   cmd->add_option("--at", args->at_s, "simulation time, s")->required();
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--tracker", args->tracker, "override the scenario's tracker for the run up to T");

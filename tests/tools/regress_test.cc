@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/tools/run_followsim.h"
 #include <sys/wait.h>
 #include <unistd.h>
@@ -378,6 +380,24 @@ TEST_F(RegressSweep, RunOnASweepFileRunsTheVariantAsked) {
             std::string::npos)
       << first.output;
   EXPECT_EQ(readJson(dir_ / "o1" / "metrics.json")["scenario"], kWalkVariants[0]);
+}
+
+TEST_F(RegressSweep, SnapshotTakesTheVariantAsked) {
+  const fs::path file = write("walk.yaml", sweepScenario("walk"));
+  // seed=1 at speed 0.5 and 1.5: the target is further along its path in the faster one.
+  ASSERT_EQ(runFollowsim("snapshot " + file.string() + " --at 1.5 --out " + out("slow")).exit_code, 0);
+  const Result fast = runFollowsim("snapshot " + file.string() + " --at 1.5 --variant 1 --out " + out("fast"));
+  ASSERT_EQ(fast.exit_code, 0) << fast.output;
+  EXPECT_NE(fast.output.find(kWalkVariants[1]), std::string::npos) << fast.output;
+  const auto from_origin = [&](const char* which) {
+    const json labels = readJson(dir_ / which / "labels.json");
+    const json& p = labels["people"][0]["pelvis_world_m"];
+    return std::hypot(p[0].get<double>(), p[1].get<double>());
+  };
+  EXPECT_GT(std::abs(from_origin("fast") - from_origin("slow")), 0.5);
+  const Result bad = runFollowsim("snapshot " + file.string() + " --at 1.5 --variant 9 --out " + out("bad"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("no variant '9'"), std::string::npos) << bad.output;
 }
 
 class RegressThumbnails : public Regress {};
