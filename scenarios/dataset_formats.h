@@ -27,7 +27,7 @@ namespace followsim {
 void writeFileAtomic(const std::filesystem::path& file, std::string_view bytes);
 // How writeImageAtomic compresses a PNG. 8-bit BGR, 8-bit grey and 16-bit grey images go
 // through scenarios/png_writer.h:
-//   kImage  encodePng (libdeflate level 1, rows unfiltered): for photos, depth and disparity.
+//   kImage  encodePng (igzip level 1, rows unfiltered): for photos, depth and disparity.
 //   kLabels encodePngRunLength (run-length deflate): for instance masks, long runs of one value.
 // Other images go through OpenCV (zlib level 1, Sub filter; kImage with Z_FILTERED, kLabels with
 // Z_RLE).

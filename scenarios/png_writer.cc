@@ -1,6 +1,7 @@
 #include "scenarios/png_writer.h"
 
-#include <libdeflate.h>
+#include <isa-l/crc.h>
+#include <isa-l/igzip_lib.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -28,24 +29,16 @@ void put32(char* p, std::uint32_t v) {
 // the length field; type and data are already in place.
 void sealChunk(char* chunk, std::size_t data_size) {
   put32(chunk, static_cast<std::uint32_t>(data_size));
-  const std::uint32_t crc = libdeflate_crc32(0, chunk + 4, 4 + data_size);
+  const std::uint32_t crc = crc32_gzip_refl(0, reinterpret_cast<const unsigned char*>(chunk + 4), 4 + data_size);
   put32(chunk + 8 + data_size, crc);
 }
 
-struct CompressorDeleter {
-  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
-
-// This thread's compressor at `level` (allocating one costs more than compressing a small image).
-libdeflate_compressor* compressorFor(int level) {
-  thread_local std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
-  thread_local int compressor_level = -1;
-  if (!compressor || compressor_level != level) {
-    compressor.reset(libdeflate_alloc_compressor(level));
-    if (!compressor) throw std::bad_alloc();
-    compressor_level = level;
-  }
-  return compressor.get();
+// igzip's working memory for `level` (1 to 3; level 0 needs none), this thread's own.
+std::vector<unsigned char>& levelBuffer(int level) {
+  static constexpr std::size_t kSizes[] = {0, ISAL_DEF_LVL1_DEFAULT, ISAL_DEF_LVL2_DEFAULT, ISAL_DEF_LVL3_DEFAULT};
+  thread_local std::vector<unsigned char> buffers[4];
+  buffers[level].resize(kSizes[level]);
+  return buffers[level];
 }
 
 // The scanlines of `image` as PNG stores them (filter byte + row): with the Sub filter (each
@@ -125,7 +118,7 @@ class RunLengthDeflate {
     }
     code(256);  // end of block
     flush();
-    const std::uint32_t adler = libdeflate_adler32(1, data, n);
+    const std::uint32_t adler = isal_adler32(1, data, n);
     for (int shift = 24; shift >= 0; shift -= 8) out_.push_back(static_cast<unsigned char>(adler >> shift));
   }
 
@@ -221,15 +214,29 @@ std::string assemble(const cv::Mat& image, const unsigned char* zlib, std::size_
 
 std::string encodePng(const cv::Mat& image, int level, PngFilter filter) {
   checkImage(image);
-  if (level < 0 || level > 12) throw std::invalid_argument("encodePng: level must be 0 to 12");
+  if (level < ISAL_DEF_MIN_LEVEL || level > ISAL_DEF_MAX_LEVEL)
+    throw std::invalid_argument("encodePng: level must be 0 to 3");
   thread_local std::vector<unsigned char> filtered, compressed;
   filterRows(image, filter == PngFilter::kSub, filtered);
-  libdeflate_compressor* compressor = compressorFor(level);
-  compressed.resize(libdeflate_zlib_compress_bound(compressor, filtered.size()));
-  const std::size_t size =
-      libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(), compressed.data(), compressed.size());
-  if (size == 0) throw std::runtime_error("encodePng: libdeflate could not compress the image");
-  return assemble(image, compressed.data(), size);
+  // Room for the worst case, incompressible rows: stored blocks of 64 KiB, 5 bytes of header
+  // each, and the zlib header and trailer.
+  compressed.resize(filtered.size() + 5 * (filtered.size() / 65535 + 1) + 64);
+  std::vector<unsigned char>& level_buffer = levelBuffer(level);
+  isal_zstream stream;
+  isal_deflate_init(&stream);
+  stream.next_in = filtered.data();
+  stream.avail_in = static_cast<std::uint32_t>(filtered.size());
+  stream.next_out = compressed.data();
+  stream.avail_out = static_cast<std::uint32_t>(compressed.size());
+  stream.level = static_cast<std::uint32_t>(level);
+  stream.level_buf = level_buffer.empty() ? nullptr : level_buffer.data();
+  stream.level_buf_size = static_cast<std::uint32_t>(level_buffer.size());
+  stream.end_of_stream = 1;
+  stream.flush = NO_FLUSH;
+  stream.gzip_flag = IGZIP_ZLIB;
+  if (isal_deflate_stateless(&stream) != COMP_OK)
+    throw std::runtime_error("encodePng: igzip could not compress the image");
+  return assemble(image, compressed.data(), stream.total_out);
 }
 
 std::string encodePngRunLength(const cv::Mat& image) {

@@ -1,15 +1,18 @@
 #pragma once
-// A small, fast PNG encoder on libdeflate for the dataset's images (scenarios/dataset_formats.h).
+// A small, fast PNG encoder on ISA-L's igzip for the dataset's images
+// (scenarios/dataset_formats.h).
 //
 // What it writes: a PNG signature, IHDR, one IDAT holding one zlib stream, and IEND (CRCs by
-// libdeflate_crc32); no interlace, no ancillary chunks.
+// ISA-L's crc32_gzip_refl, the CRC-32 that PNG and gzip share); no interlace, no ancillary chunks.
 //   encodePng           rows unfiltered (or all with the Sub filter: each byte minus the byte one
-//                       pixel to its left), compressed by libdeflate_zlib_compress. For photos,
-//                       depth, disparity. Unfiltered is the default: on rendered 640x480 frames
-//                       libdeflate then runs about 15 % faster than on Sub-filtered rows and the
-//                       colour files come out about 10 % smaller (LZ77 finds the repeated spans of
-//                       flat shading and texture directly); against OpenCV's libpng at level 1
-//                       (Sub, Z_FILTERED) about twice as fast for colour.
+//                       pixel to its left), deflated by igzip (isal_deflate_stateless) at level 1
+//                       unless told otherwise. For photos, depth, disparity. On rendered 640x480
+//                       frames igzip level 1 takes a third of the time of libdeflate's fastest
+//                       level (colour 0.7 against 2.0 ms, depth and disparity 0.35 against 1.1 to
+//                       1.2 ms), for files 15 to 22 % larger; higher levels buy little (libdeflate
+//                       level 6 makes colour 15 % smaller than its level 1 in 2.5 times the time).
+//                       Unfiltered, because LZ77 finds the repeated spans of flat shading and
+//                       texture directly (Sub-filtered colour comes out larger and slower).
 //   encodePngRunLength  rows unfiltered, deflated with fixed Huffman codes and matches at distance
 //                       1 and 2 only (runs of one byte or one 16-bit sample). For instance masks:
 //                       long runs of one id; several times faster than any general compressor on
@@ -27,11 +30,10 @@
 
 namespace followsim {
 
-// libdeflate level 1 (its fastest) unless told otherwise; 0 stores without compression, 12 is
-// the smallest and slowest.
+// igzip level 1 unless told otherwise: 0 (fastest, larger) to 3 (slowest, about 9 % smaller).
 inline constexpr int kPngDefaultLevel = 1;
 
-// The PNG file's bytes. Thread-safe: each thread keeps its own libdeflate compressor.
+// The PNG file's bytes. Thread-safe: each thread keeps its own igzip working memory.
 enum class PngFilter { kNone, kSub };
 std::string encodePng(const cv::Mat& image, int level = kPngDefaultLevel, PngFilter filter = PngFilter::kNone);
 // The PNG file's bytes, run-length coded (see above). Thread-safe.

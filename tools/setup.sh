@@ -8,7 +8,7 @@ FOLLOWSIM_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libmujoco-dev libmujoco-samples
   libopencv-dev libopencv-contrib-dev
-  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libdeflate-dev
+  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libisal-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
 )
 

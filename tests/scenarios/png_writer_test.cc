@@ -1,4 +1,4 @@
-// The libdeflate PNG writer: what it writes decodes (OpenCV's libpng reader) to exactly its input.
+// The igzip PNG writer: what it writes decodes (OpenCV's libpng reader) to exactly its input.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -97,7 +97,7 @@ TEST(PngWriter, EveryLevelAndARegionOfALargerImageDecodeExactly) {
   cv::Mat big(100, 130, CV_8UC3);
   cv::RNG(7).fill(big, cv::RNG::UNIFORM, 0, 256);
   const cv::Mat roi = big(cv::Rect(3, 5, 61, 41));  // not continuous: rows have a stride
-  for (int level : {0, 1, 6, 12})
+  for (int level : {0, 1, 2, 3})
     for (PngFilter filter : {PngFilter::kNone, PngFilter::kSub})
       expectIdentical(roi, decode(encodePng(roi, level, filter)), "level " + std::to_string(level));
   expectIdentical(roi, decode(encodePngRunLength(roi)), "run-length region");
@@ -107,7 +107,7 @@ TEST(PngWriter, UnsupportedImagesAreRefused) {
   EXPECT_THROW(encodePng(cv::Mat()), std::invalid_argument);
   EXPECT_THROW(encodePng(cv::Mat::zeros(4, 4, CV_32F)), std::invalid_argument);
   EXPECT_THROW(encodePng(cv::Mat::zeros(4, 4, CV_16UC3)), std::invalid_argument);
-  EXPECT_THROW(encodePng(cv::Mat::zeros(4, 4, CV_8UC3), 13), std::invalid_argument);
+  EXPECT_THROW(encodePng(cv::Mat::zeros(4, 4, CV_8UC3), 4), std::invalid_argument);
 }
 
 TEST(PngWriter, WriteImageAtomicWritesFilesImreadReadsBackExactly) {
