@@ -10,7 +10,7 @@
 //                       frames igzip level 1 takes a third of the time of libdeflate's fastest
 //                       level (colour 0.7 against 2.0 ms, depth and disparity 0.35 against 1.1 to
 //                       1.2 ms), for files 15 to 22 % larger; higher levels buy little (libdeflate
-//                       level 6 makes colour 15 % smaller than its level 1 in 2.5 times the time).
+//                       level 6 makes colour 15 % smaller than its level 1 in twice the time).
 //                       Unfiltered, because LZ77 finds the repeated spans of flat shading and
 //                       texture directly (Sub-filtered colour comes out larger and slower).
 //   encodePngRunLength  rows unfiltered, deflated with fixed Huffman codes and matches at distance
