@@ -4,7 +4,11 @@
 #include <cmath>
 #include <deque>
 #include <fmt/format.h>
+#include <condition_variable>
+#include <functional>
 #include <future>
+#include <mutex>
+#include <thread>
 #include <optional>
 
 #include "control/follower.h"
@@ -42,6 +46,48 @@ Eigen::Vector2d moveWithOdometry(const Eigen::Vector2d& p, const Odometry& then,
 struct DelayedFrame {
   StereoFrame frame;
   Odometry odom;
+};
+
+// The tracker's own thread, kept for the whole run (a thread per tick would start, and set up
+// OpenCV's per-thread state, every tick): one job at a time, its result through a future.
+class TrackerThread {
+ public:
+  TrackerThread() : thread_([this] { serve(); }) {}
+  ~TrackerThread() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  std::future<TargetEstimate> run(std::function<TargetEstimate()> job) {
+    std::packaged_task<TargetEstimate()> task(std::move(job));
+    std::future<TargetEstimate> result = task.get_future();
+    {
+      std::lock_guard lock(mutex_);
+      task_ = std::move(task);
+    }
+    wake_.notify_one();
+    return result;
+  }
+
+ private:
+  void serve() {
+    for (;;) {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || task_.valid(); });
+      if (!task_.valid()) return;
+      std::packaged_task<TargetEstimate()> task = std::move(task_);
+      lock.unlock();
+      task();
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::packaged_task<TargetEstimate()> task_;
+  bool stopping_ = false;
+  std::thread thread_;
 };
 
 }  // namespace
@@ -105,6 +151,7 @@ RunResult Runner::run() {
   for (auto* o : observers_) o->onStart(spec_, world);
 
   std::deque<DelayedFrame> pending;
+  std::unique_ptr<TrackerThread> tracker_thread;
   StereoFrame frame;
   cv::Mat depth, mask_left, mask_right;
   size_t next_event = 0;
@@ -158,8 +205,17 @@ RunResult Runner::run() {
       return estimate;
     };
     std::future<TargetEstimate> tracking;
-    if (delayed && tracker_started && options_.tracker_thread && !s.tracker->readsGroundTruth())
-      tracking = std::async(std::launch::async, run_tracker);
+    // Should the labels throw, the job (which reads this tick's locals) ends before they go.
+    struct WaitForTracker {
+      std::future<TargetEstimate>& job;
+      ~WaitForTracker() {
+        if (job.valid()) job.wait();
+      }
+    } wait_for_tracker{tracking};
+    if (delayed && tracker_started && options_.tracker_thread && !s.tracker->readsGroundTruth()) {
+      if (!tracker_thread) tracker_thread = std::make_unique<TrackerThread>();
+      tracking = tracker_thread->run(run_tracker);
+    }
 
     t0 = Clock::now();
     s.renderer.renderInstances(mask_left, want_right_mask ? &mask_right : nullptr);
