@@ -285,6 +285,9 @@ void DatasetRecorder::onTick(const TickView& view) {
   // the frame is not resumed.
   nlohmann::json labels{{"frame", frame}, {"tick", r.index}, {"time_s", r.t_s},
                         {"robot_world", {{"x_m", r.robot_W.x()}, {"y_m", r.robot_W.y()}, {"yaw_rad", r.robot_W.z()}}},
+                        // The wheel odometry the tracker got with this frame (its own frame, drifting).
+                        {"odometry", {{"x_m", r.odom.x_m}, {"y_m", r.odom.y_m}, {"yaw_rad", r.odom.yaw_rad},
+                                      {"v_mps", r.odom.v_mps}, {"omega_radps", r.odom.omega_radps}}},
                         {"mask_ids", "mask value = mask_id = index in people + 1; 0 = background"}};
   labels["people"] = nlohmann::json::array();
   const Eigen::Matrix3d R_CW = view.world.cameraPose_W(0).rotation().transpose();

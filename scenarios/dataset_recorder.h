@@ -11,7 +11,10 @@
 //                                disparity above 255.99 px saturates to 65535
 //   mask/N.png, mask_right/N.png 16-bit instance masks of the left and right image: person
 //                                index + 1 (the labels' mask_id), 0 = background
-//   labels/N.json                frame number, tick, time and per person (see below)
+//   labels/N.json                frame number, tick, time, the robot's true pose (robot_world) and
+//                                wheel odometry (odometry: x, y, yaw, v, omega, as the tracker got
+//                                it; `followsim track` replays a sequence with it), and per person
+//                                (see below)
 //   calibration.yaml             StereoCalibration (OpenCV FileStorage)
 //   camera_info_left.yaml, camera_info_right.yaml   ROS camera_info
 //   gt/gt.txt, seqinfo.ini       MOTChallenge ground truth (amodal boxes of every person whose

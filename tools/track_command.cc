@@ -13,8 +13,13 @@
 // A folder without numbered PNGs but with left.png (for --left) or right.png (for --right) is a
 // one-frame sequence, so --left SNAP --right SNAP works too.
 //
-// Recorded sequences carry neither odometry nor timestamps here: every frame gets zero odometry
-// (a robot standing still) and stamp index / --rate-hz.
+// Odometry and time stamps: a sequence that `followsim dataset` wrote (--sequence DIR with
+// DIR/labels/NNNNNN.json for every frame) gives each frame the robot's pose and time from its
+// labels: the wheel odometry the robot had (its true pose in datasets older than that key), so
+// the stereo tracker, which predicts its target in the odometry frame, runs as it ran on the robot. Other recordings carry neither: every frame
+// gets zero odometry (a robot standing still) and stamp index / --rate-hz.
+// --init may be left out for such a sequence: the first line of DIR/groundtruth_rect.txt (the
+// target's visible box in the first frame) is used.
 
 #include <fmt/format.h>
 
@@ -25,6 +30,9 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <numbers>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -169,6 +177,62 @@ cv::Mat readImage(const fs::path& file, const CameraIntrinsics& k, const fs::pat
   return image;
 }
 
+// The robot's pose and time per frame from a dataset sequence's labels (frame numbers as the
+// images'), or nothing when the folder has no labels/.
+std::optional<std::vector<Odometry>> datasetMotion(const fs::path& dir, const std::vector<FramePair>& frames) {
+  const fs::path labels = dir / "labels";
+  std::error_code ec;
+  if (!fs::is_directory(labels, ec)) return std::nullopt;
+  std::vector<Odometry> motion;
+  motion.reserve(frames.size());
+  for (const auto& f : frames) {
+    const fs::path file = labels / (f.left.stem().string() + ".json");
+    std::ifstream in(file);
+    if (!in) throw std::invalid_argument("sequence " + dir.string() + " has labels/ but no " + file.filename().string() +
+                                         " for " + f.left.filename().string());
+    Odometry o;
+    bool has_velocity = false;
+    try {
+      const auto j = nlohmann::json::parse(in);
+      o.stamp_s = j.at("time_s").get<double>();
+      // The wheel odometry the robot had, else (older datasets) its true pose.
+      const bool wheels = j.contains("odometry");
+      const auto& pose = wheels ? j.at("odometry") : j.at("robot_world");
+      o.x_m = pose.at("x_m").get<double>();
+      o.y_m = pose.at("y_m").get<double>();
+      o.yaw_rad = pose.at("yaw_rad").get<double>();
+      if (wheels) {
+        o.v_mps = pose.at("v_mps").get<double>();
+        o.omega_radps = pose.at("omega_radps").get<double>();
+        has_velocity = true;
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(fmt::format("{}: no robot pose and time in it ({})", file.string(), e.what()));
+    }
+    if (!motion.empty()) {
+      const Odometry& prev = motion.back();
+      const double dt = o.stamp_s - prev.stamp_s;
+      if (!(dt > 0))
+        throw std::invalid_argument(fmt::format("{}: time {} s does not follow the previous frame's {} s",
+                                                file.string(), o.stamp_s, prev.stamp_s));
+      if (!has_velocity) {  // by differences, as wheel odometry would report them
+        o.v_mps = std::hypot(o.x_m - prev.x_m, o.y_m - prev.y_m) / dt;
+        o.omega_radps = std::remainder(o.yaw_rad - prev.yaw_rad, 2 * std::numbers::pi) / dt;
+      }
+    }
+    motion.push_back(o);
+  }
+  return motion;
+}
+
+// The first line of an OTB groundtruth_rect.txt, when it is a box.
+std::optional<std::string> firstTruthBox(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) return std::nullopt;
+  return line;
+}
+
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
@@ -194,8 +258,19 @@ int track(TrackArgs args) {
     throw std::invalid_argument("the oracle reports ground truth, which a recorded sequence does not have; "
                                 "choose a real tracker with --tracker");
 
+  if (args.init.empty()) {
+    const fs::path truth = fs::path(args.sequence) / "groundtruth_rect.txt";
+    const auto first = args.sequence.empty() ? std::nullopt : firstTruthBox(truth);
+    if (!first)
+      throw std::invalid_argument("track needs --init x,y,w,h (or a --sequence with groundtruth_rect.txt)");
+    args.init = *first;
+    const cv::Rect2d b = parseBox(args.init);  // throws for a malformed line, naming it
+    if (b.width <= 0 || b.height <= 0)
+      throw std::invalid_argument(truth.string() + ": the target is not in view in the first frame; give --init");
+  }
   const cv::Rect2d init_box = parseBox(args.init);
   const std::vector<FramePair> frames = pairFrames(args.left, args.right);
+  const auto motion = args.sequence.empty() ? std::nullopt : datasetMotion(args.sequence, frames);
   const fs::path calib_file(args.calib);
   if (!fs::exists(calib_file)) throw std::invalid_argument("calibration file " + calib_file.string() + " does not exist");
   TrackerContext context;
@@ -214,12 +289,12 @@ int track(TrackArgs args) {
   // A run that stops half-way leaves no half-written CSV behind.
   try {
     csv << "frame,file,seen,state,confidence,x,y,w,h,range_m,px,py,pz\n";
-    const Odometry odom{};
     int seen = 0;
     for (std::size_t i = 0; i < frames.size(); ++i) {
+      const Odometry odom = motion ? (*motion)[i] : Odometry{};
       StereoFrame frame;
       frame.index = static_cast<std::int64_t>(i);
-      frame.stamp_s = static_cast<double>(i) / args.rate_hz;
+      frame.stamp_s = motion ? odom.stamp_s : static_cast<double>(i) / args.rate_hz;
       frame.left = readImage(frames[i].left, k, calib_file);
       frame.right = readImage(frames[i].right, k, calib_file);
       // As in the simulator's loop: init on the first frame, then an estimate for every frame
@@ -240,8 +315,8 @@ int track(TrackArgs args) {
     }
     csv.close();
     if (!csv) throw std::runtime_error("writing " + out.string() + " failed");
-    std::cout << fmt::format("{}: {} frames, target seen in {}; wrote {}\n", tracker->name(), frames.size(), seen,
-                             out.string());
+    std::cout << fmt::format("{}: {} frames, target seen in {}{}; wrote {}\n", tracker->name(), frames.size(), seen,
+                             motion ? " (odometry from the sequence's labels)" : "", out.string());
   } catch (...) {
     csv.close();
     std::error_code ec;
@@ -266,13 +341,16 @@ void registerTrack(CLI::App& app) {
   cmd->add_option("--sequence", args->sequence,
                   "folder with left/ and right/ (or left.png and right.png) and calibration.yaml");
   cmd->add_option("--calib", args->calib, "stereo calibration, OpenCV YAML (fx, fy, cx, cy, baseline, width, height)");
-  cmd->add_option("--init", args->init, "target box in the first left image: x,y,w,h (pixels)")->required();
+  cmd->add_option("--init", args->init,
+                  "target box in the first left image: x,y,w,h (pixels); default for a dataset sequence: the "
+                  "first line of its groundtruth_rect.txt");
   std::string known;
   for (const auto& n : trackerNames())
     if (n != "oracle") known += (known.empty() ? "" : ", ") + n;
   cmd->add_option("--tracker", args->tracker, "tracker: " + known)->capture_default_str();
   cmd->add_option("--out", args->out, "output CSV file")->required();
-  cmd->add_option("--rate-hz", args->rate_hz, "frame rate of the recording, for the frames' time stamps")
+  cmd->add_option("--rate-hz", args->rate_hz,
+                  "frame rate of the recording, for the frames' time stamps (a dataset sequence's labels give its own)")
       ->capture_default_str();
   cmd->callback([args] { guarded([args] { return track(*args); }); });
 }

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -242,3 +243,73 @@ TEST_F(TrackCommand, MissingCalibrationIsNamed) {
 }
 
 }  // namespace
+
+// A sequence that `followsim dataset` wrote carries the robot's odometry and the frames' times, so
+// the stereo tracker replayed on it gives, frame by frame, the estimates it gave in the loop that
+// recorded it (the robot drives in this scenario, so zero odometry would not).
+TEST(TrackCommandOnADataset, ReplayGivesTheLoopsEstimatesFrameByFrame) {
+  const fs::path dir = fs::temp_directory_path() / ("followsim_track_replay_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string yaml = readFile(fs::path(FOLLOWSIM_SOURCE_DIR) / "scenarios" / "hall_straight_follow.yaml");
+  const auto at = yaml.find("duration: 30");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 12, "duration: 3");
+  const fs::path scenario = dir / "short.yaml";
+  std::ofstream(scenario) << yaml;
+
+  Result r = runFollowsim("run " + scenario.string() + " --tracker stereo --no-thumbnails --out " + (dir / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = runFollowsim("dataset " + scenario.string() + " --tracker stereo --out " + (dir / "data").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path sequence = dir / "data" / "hall_straight_follow";
+  ASSERT_TRUE(fs::is_directory(sequence / "labels")) << r.output;
+  const fs::path replay = dir / "replay.csv";
+  r = runFollowsim("track --sequence " + sequence.string() + " --tracker stereo --out " + replay.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("odometry from the sequence's labels"), std::string::npos) << r.output;
+
+  const auto loop = readCsv(dir / "run" / "timeline.csv");
+  const auto rows = readCsv(replay);
+  ASSERT_EQ(loop.size(), rows.size()) << "a header and one row per tick";
+  auto column = [](const std::vector<std::string>& header, const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t seen = column(loop[0], "est_seen"), x = column(loop[0], "est_x"), w = column(loop[0], "est_w");
+  ASSERT_LT(w, loop[0].size());
+  double worst = 0;
+  int moving = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i][2], loop[i][seen]) << "frame " << i - 1;
+    if (rows[i][2] != "1") continue;
+    // The timeline keeps one decimal.
+    worst = std::max({worst, std::abs(std::stod(rows[i][5]) - std::stod(loop[i][x])),
+                      std::abs(std::stod(rows[i][7]) - std::stod(loop[i][w]))});
+  }
+  EXPECT_LT(worst, 0.06) << "pixels between the replayed and the loop's boxes";
+  for (std::size_t i = 1; i < loop.size(); ++i) moving += std::stod(loop[i][column(loop[0], "cmd_v")]) > 0.1;
+  EXPECT_GT(moving, 10) << "the robot should drive in this scenario, or the odometry is not put to the test";
+
+  // Without the labels the same images replay as from a robot standing still: other boxes.
+  fs::rename(sequence / "labels", sequence / "labels_hidden");
+  const fs::path still = dir / "still.csv";
+  r = runFollowsim("track --sequence " + sequence.string() + " --tracker stereo --out " + still.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto still_rows = readCsv(still);
+  double differ = 0;
+  for (std::size_t i = 1; i < still_rows.size() && i < rows.size(); ++i)
+    if (still_rows[i][2] == "1" && rows[i][2] == "1")
+      differ = std::max(differ, std::abs(std::stod(still_rows[i][5]) - std::stod(rows[i][5])));
+  EXPECT_GT(differ, 0.5);
+  fs::remove_all(dir);
+}
+
+TEST_F(TrackCommand, WithoutInitASequenceWithoutGroundTruthIsRefused) {
+  writeSequence(2);
+  const fs::path out = dir_ / "t.csv";
+  const Result r = runFollowsim("track --sequence " + dir_.string() + " --tracker kcf --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--init"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
