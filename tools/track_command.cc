@@ -16,8 +16,9 @@
 // Odometry and time stamps: a sequence that `followsim dataset` wrote (--sequence DIR with
 // DIR/labels/NNNNNN.json for every frame) gives each frame the robot's pose and time from its
 // labels: the wheel odometry the robot had (its true pose in datasets older than that key), so
-// the stereo tracker, which predicts its target in the odometry frame, runs as it ran on the robot. Other recordings carry neither: every frame
-// gets zero odometry (a robot standing still) and stamp index / --rate-hz.
+// the stereo tracker, which predicts its target in the odometry frame, runs as it ran on the
+// robot. Other recordings carry neither: every frame gets zero odometry (a robot standing
+// still) and stamp index / --rate-hz.
 // --init may be left out for such a sequence: the first line of DIR/groundtruth_rect.txt (the
 // target's visible box in the first frame) is used.
 
@@ -225,8 +226,8 @@ std::optional<std::vector<Odometry>> datasetMotion(const fs::path& dir, const st
   return motion;
 }
 
-// The first line of an OTB groundtruth_rect.txt, when it is a box.
-std::optional<std::string> firstTruthBox(const fs::path& file) {
+// The first line of a file, when it has one.
+std::optional<std::string> firstLine(const fs::path& file) {
   std::ifstream in(file);
   std::string line;
   if (!in || !std::getline(in, line)) return std::nullopt;
@@ -260,13 +261,16 @@ int track(TrackArgs args) {
 
   if (args.init.empty()) {
     const fs::path truth = fs::path(args.sequence) / "groundtruth_rect.txt";
-    const auto first = args.sequence.empty() ? std::nullopt : firstTruthBox(truth);
+    const auto first = args.sequence.empty() ? std::nullopt : firstLine(truth);
     if (!first)
       throw std::invalid_argument("track needs --init x,y,w,h (or a --sequence with groundtruth_rect.txt)");
+    try {
+      parseBox(*first);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument(truth.string() + ": its first line '" + *first +
+                                  "' is no box (is the target out of view in the first frame?); give --init");
+    }
     args.init = *first;
-    const cv::Rect2d b = parseBox(args.init);  // throws for a malformed line, naming it
-    if (b.width <= 0 || b.height <= 0)
-      throw std::invalid_argument(truth.string() + ": the target is not in view in the first frame; give --init");
   }
   const cv::Rect2d init_box = parseBox(args.init);
   const std::vector<FramePair> frames = pairFrames(args.left, args.right);

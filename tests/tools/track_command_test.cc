@@ -313,3 +313,18 @@ TEST_F(TrackCommand, WithoutInitASequenceWithoutGroundTruthIsRefused) {
   EXPECT_NE(r.output.find("--init"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST_F(TrackCommand, WithoutInitAGroundTruthThatIsNoBoxIsNamed) {
+  writeSequence(2);
+  std::ofstream(dir_ / "groundtruth_rect.txt") << "0.00,0.00,0.00,0.00\n62.00,70.00,40.00,96.00\n";
+  const fs::path out = dir_ / "t.csv";
+  const Result r = runFollowsim("track --sequence " + dir_.string() + " --tracker kcf --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("groundtruth_rect.txt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--init"), std::string::npos) << r.output;
+  // Its first line is used when it is a box.
+  std::ofstream(dir_ / "groundtruth_rect.txt") << "60.00,70.00,40.00,96.00\n62.00,70.00,40.00,96.00\n";
+  const Result ok = runFollowsim("track --sequence " + dir_.string() + " --tracker kcf --out " + out.string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(out));
+}
