@@ -242,8 +242,6 @@ TEST_F(TrackCommand, MissingCalibrationIsNamed) {
   EXPECT_NE(r.output.find(calib.string()), std::string::npos) << r.output;
 }
 
-}  // namespace
-
 // A sequence that `followsim dataset` wrote carries the robot's odometry and the frames' times, so
 // the stereo tracker replayed on it gives, frame by frame, the estimates it gave in the loop that
 // recorded it (the robot drives in this scenario, so zero odometry would not).
@@ -276,8 +274,9 @@ TEST(TrackCommandOnADataset, ReplayGivesTheLoopsEstimatesFrameByFrame) {
     const auto it = std::find(header.begin(), header.end(), name);
     return static_cast<std::size_t>(it - header.begin());
   };
-  const std::size_t seen = column(loop[0], "est_seen"), x = column(loop[0], "est_x"), w = column(loop[0], "est_w");
-  ASSERT_LT(w, loop[0].size());
+  const std::size_t seen = column(loop[0], "est_seen"), x = column(loop[0], "est_x"), w = column(loop[0], "est_w"),
+                    v = column(loop[0], "cmd_v");
+  ASSERT_LT(std::max({seen, x, w, v}), loop[0].size()) << "the timeline's columns";
   double worst = 0;
   int moving = 0;
   for (std::size_t i = 1; i < rows.size(); ++i) {
@@ -288,7 +287,7 @@ TEST(TrackCommandOnADataset, ReplayGivesTheLoopsEstimatesFrameByFrame) {
                       std::abs(std::stod(rows[i][7]) - std::stod(loop[i][w]))});
   }
   EXPECT_LT(worst, 0.06) << "pixels between the replayed and the loop's boxes";
-  for (std::size_t i = 1; i < loop.size(); ++i) moving += std::stod(loop[i][column(loop[0], "cmd_v")]) > 0.1;
+  for (std::size_t i = 1; i < loop.size(); ++i) moving += std::stod(loop[i][v]) > 0.1;
   EXPECT_GT(moving, 10) << "the robot should drive in this scenario, or the odometry is not put to the test";
 
   // Without the labels the same images replay as from a robot standing still: other boxes.
@@ -328,3 +327,5 @@ TEST_F(TrackCommand, WithoutInitAGroundTruthThatIsNoBoxIsNamed) {
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(fs::exists(out));
 }
+
+}  // namespace
