@@ -31,7 +31,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <numbers>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <opencv2/imgcodecs.hpp>
@@ -40,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/dataset_formats.h"
 #include "tools/commands.h"
 #include "tracking/camera_model.h"
 #include "tracking/tracker.h"
@@ -192,46 +192,26 @@ std::optional<std::vector<Odometry>> datasetMotion(const fs::path& dir, const st
     if (!in) throw std::invalid_argument("sequence " + dir.string() + " has labels/ but no " + file.filename().string() +
                                          " for " + f.left.filename().string());
     Odometry o;
-    bool has_velocity = false;
     try {
       const auto j = nlohmann::json::parse(in);
       o.stamp_s = j.at("time_s").get<double>();
-      // The wheel odometry the robot had, else (older datasets) its true pose.
-      const bool wheels = j.contains("odometry");
-      const auto& pose = wheels ? j.at("odometry") : j.at("robot_world");
+      // The wheel odometry the robot had, else (older datasets) its true pose: the tracker uses
+      // the pose only.
+      const auto& pose = j.contains("odometry") ? j.at("odometry") : j.at("robot_world");
       o.x_m = pose.at("x_m").get<double>();
       o.y_m = pose.at("y_m").get<double>();
       o.yaw_rad = pose.at("yaw_rad").get<double>();
-      if (wheels) {
-        o.v_mps = pose.at("v_mps").get<double>();
-        o.omega_radps = pose.at("omega_radps").get<double>();
-        has_velocity = true;
-      }
+      o.v_mps = pose.value("v_mps", 0.0);
+      o.omega_radps = pose.value("omega_radps", 0.0);
     } catch (const nlohmann::json::exception& e) {
       throw std::invalid_argument(fmt::format("{}: no robot pose and time in it ({})", file.string(), e.what()));
     }
-    if (!motion.empty()) {
-      const Odometry& prev = motion.back();
-      const double dt = o.stamp_s - prev.stamp_s;
-      if (!(dt > 0))
-        throw std::invalid_argument(fmt::format("{}: time {} s does not follow the previous frame's {} s",
-                                                file.string(), o.stamp_s, prev.stamp_s));
-      if (!has_velocity) {  // by differences, as wheel odometry would report them
-        o.v_mps = std::hypot(o.x_m - prev.x_m, o.y_m - prev.y_m) / dt;
-        o.omega_radps = std::remainder(o.yaw_rad - prev.yaw_rad, 2 * std::numbers::pi) / dt;
-      }
-    }
+    if (!motion.empty() && !(o.stamp_s > motion.back().stamp_s))
+      throw std::invalid_argument(fmt::format("{}: time {} s does not follow the previous frame's {} s",
+                                              file.string(), o.stamp_s, motion.back().stamp_s));
     motion.push_back(o);
   }
   return motion;
-}
-
-// The first line of a file, when it has one.
-std::optional<std::string> firstLine(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  if (!in || !std::getline(in, line)) return std::nullopt;
-  return line;
 }
 
 std::string csvField(const std::string& s) {
@@ -259,20 +239,18 @@ int track(TrackArgs args) {
     throw std::invalid_argument("the oracle reports ground truth, which a recorded sequence does not have; "
                                 "choose a real tracker with --tracker");
 
+  const fs::path truth = fs::path(args.sequence) / "groundtruth_rect.txt";
+  if (args.init.empty() && (args.sequence.empty() || !fs::is_regular_file(truth)))
+    throw std::invalid_argument("track needs --init x,y,w,h (or a --sequence with groundtruth_rect.txt)");
+  std::optional<cv::Rect2d> first_truth;
   if (args.init.empty()) {
-    const fs::path truth = fs::path(args.sequence) / "groundtruth_rect.txt";
-    const auto first = args.sequence.empty() ? std::nullopt : firstLine(truth);
-    if (!first)
-      throw std::invalid_argument("track needs --init x,y,w,h (or a --sequence with groundtruth_rect.txt)");
-    try {
-      parseBox(*first);
-    } catch (const std::invalid_argument&) {
-      throw std::invalid_argument(truth.string() + ": its first line '" + *first +
-                                  "' is no box (is the target out of view in the first frame?); give --init");
-    }
-    args.init = *first;
+    const auto boxes = readOtb(truth);  // throws naming the file and line of a malformed one
+    if (boxes.empty() || !boxes.front())
+      throw std::invalid_argument(truth.string() +
+                                  ": no box in its first line (is the target out of view in the first frame?); give --init");
+    first_truth = boxes.front();
   }
-  const cv::Rect2d init_box = parseBox(args.init);
+  const cv::Rect2d init_box = first_truth ? *first_truth : parseBox(args.init);
   const std::vector<FramePair> frames = pairFrames(args.left, args.right);
   const auto motion = args.sequence.empty() ? std::nullopt : datasetMotion(args.sequence, frames);
   const fs::path calib_file(args.calib);
@@ -284,7 +262,8 @@ int track(TrackArgs args) {
     throw std::invalid_argument("calibration " + calib_file.string() +
                                 ": width, height, fx, fy and baseline must be positive");
   if (init_box.x < 0 || init_box.y < 0 || init_box.br().x > k.width || init_box.br().y > k.height)
-    throw std::invalid_argument(fmt::format("--init {} lies outside the {}x{} image", args.init, k.width, k.height));
+    throw std::invalid_argument(fmt::format("initial box {},{},{},{} lies outside the {}x{} image", init_box.x,
+                                            init_box.y, init_box.width, init_box.height, k.width, k.height));
   auto tracker = makeTracker(args.tracker, context);
 
   const fs::path out(args.out);
