@@ -147,10 +147,11 @@ VelocityCommand Follower::follow(const Eigen::Vector2d& p_RT, double yaw_rad) co
   VelocityCommand c;
   c.v_mps = std::clamp(away + params_.distance_gain * (d - params_.follow_distance_m),
                        -params_.max_reverse_mps, params_.max_speed_mps);
-  // Never faster than what still brakes to a stop at the safety distance within max_accel
-  // (were the target to stop now), plus the target's own speed away from the robot.
-  const double braking = std::max(0.0, away) +
-      std::sqrt(2 * params_.max_accel_mps2 * std::max(0.0, d - params_.safety_distance_m));
+  // Never faster than what still brakes to a stop at slow_distance_m within max_accel, were
+  // the target to stop dead now: its walking speed is a lagging estimate, and a target that
+  // stops (to squat, to turn) must not be closed in on.
+  const double braking =
+      std::sqrt(2 * params_.max_accel_mps2 * std::max(0.0, d - params_.slow_distance_m));
   if (c.v_mps > 0) c.v_mps = std::min({c.v_mps, forwardCap(d), braking});
   // Turn before driving: no translation while the target is to the side or behind.
   c.v_mps *= std::max(0.0, std::cos(bearing));

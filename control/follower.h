@@ -5,7 +5,8 @@
 //
 // Following: v = (target speed away from the robot) + distance_gain * (d - follow_distance_m),
 // capped to ramp down between slow_distance_m and safety_distance_m (zero forward inside it,
-// even against max_accel_mps2), and scaled by max(0, cos bearing) so it turns before driving;
+// even against max_accel_mps2) and to what still brakes to a stop at slow_distance_m were the
+// target to stop dead, and scaled by max(0, cos bearing) so it turns before driving;
 // omega = heading_gain * bearing + (target speed across the line of sight) / d. The target's
 // velocity is a line fit over the last 1 s of seen positions in the odometry frame.
 // Target not seen (or only predicted by the tracker): drive to the last-seen point, stopping

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -166,6 +167,32 @@ TEST(Follower, SlowsDownBetweenSlowAndSafetyDistance) {
   const double d = 0.5 * (p.safety_distance_m + p.slow_distance_m);
   cmd = follower.step(seen(robot.position() + Eigen::Vector2d(d, 0), robot), robot.odom(), kDt);
   EXPECT_LE(cmd.v_mps, 0.5 * p.max_speed_mps + 1e-9);
+}
+
+TEST(Follower, BrakesInTimeWhenAWalkingTargetStopsDead) {
+  // The target walks ahead, then stops dead (to squat, to turn round), at every phase of a
+  // range error of up to 0.15 m that comes and goes with its gait, as the stereo tracker's does.
+  // The target's speed is then a lagging estimate, so only the distance may say how fast the
+  // robot can go.
+  const FollowerParams p;
+  constexpr double kRangeError = 0.15;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const double speed : {0.9, 1.1}) {
+    for (double stop_at_s = 10.0; stop_at_s < 11.3; stop_at_s += 0.2) {
+      Follower follower(p);
+      Unicycle robot;
+      for (int k = 0; k < 16 * 15; ++k) {
+        const double t = k * kDt;
+        const Eigen::Vector2d target(p.follow_distance_m + speed * std::min(t, stop_at_s), 0.0);
+        const Eigen::Vector2d reported = target + Eigen::Vector2d(kRangeError * std::sin(2 * kPi * 0.7 * t), 0);
+        robot.apply(follower.step(seen(reported, robot), robot.odom(), kDt), kDt);
+        if (t >= stop_at_s) nearest = std::min(nearest, (target - robot.position()).norm());
+      }
+    }
+  }
+  // Short of slow_distance_m by no more than the range error and a step's travel. Without the
+  // cap (braking allowed for the target walking on) the robot came to 0.81 m.
+  EXPECT_GT(nearest, p.slow_distance_m - kRangeError - p.max_speed_mps * kDt);
 }
 
 TEST(Follower, TurnsLeftBeforeDrivingToTargetAtRightAngle) {
