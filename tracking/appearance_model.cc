@@ -203,7 +203,7 @@ double AppearanceModel::likelihood(const cv::Rect2d& box) const {
 
 bool AppearanceModel::silhouetteExtent(double centre_px, double top_px, double bottom_px,
                                        double core_half_px, double max_half_px, double* left_px,
-                                       double* right_px) const {
+                                       double* right_px, const cv::Mat& also_person) const {
   if (bin_image_.empty()) return false;
   const int r0 = std::max(roi_.y, static_cast<int>(top_px));
   const int r1 = std::min(roi_.br().y, static_cast<int>(bottom_px));
@@ -226,6 +226,7 @@ bool AppearanceModel::silhouetteExtent(double centre_px, double top_px, double b
   for (int b = 0; b < bins(); ++b) {
     const float f = person.at<float>(b), g = background.at<float>(b);
     is_person[b] = f > 0.005f && f > 1.5f * g;
+    if (!also_person.empty() && also_person.at<float>(b) >= 0.1f && g <= 0.005f) is_person[b] = 1;
   }
   const int c_lo = std::max(roi_.x, static_cast<int>(centre_px - max_half_px));
   const int c_hi = std::min(roi_.br().x - 1, static_cast<int>(centre_px + max_half_px));

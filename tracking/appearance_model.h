@@ -74,8 +74,14 @@ class AppearanceModel {
   // max_half_px either side (surely background). A column belongs to the person when enough of
   // its pixels have person colours; arms, hair and a stride count as well as the clothes. False
   // when the region has no pixels there.
+  // also_person (a histogram, may be empty): colours that belong to the person wherever the
+  // background strips hold next to none of them (skin and hair, which the core misses when the
+  // head is out of view).
   bool silhouetteExtent(double centre_px, double top_px, double bottom_px, double core_half_px,
-                        double max_half_px, double* left_px, double* right_px) const;
+                        double max_half_px, double* left_px, double* right_px,
+                        const cv::Mat& also_person = cv::Mat()) const;
+  // Colour histogram (1 x bins, CV_32F, summing to 1) of the pixels of r inside the region.
+  cv::Mat colours(const cv::Rect2d& r) const { return histogram(cv::Rect(r) & roi_); }
   // Top row of the shirt inside the columns of `box`, searched between rows from_px and to_px:
   // the first row whose share of shirt colours reaches half the densest row's. -1 when none.
   double shirtTop(const cv::Rect2d& box, double from_px, double to_px) const;

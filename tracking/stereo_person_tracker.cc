@@ -14,6 +14,7 @@ namespace {
 cv::Rect2d clipped(const cv::Rect2d& r, const cv::Mat& image) {
   return r & cv::Rect2d(0, 0, image.cols, image.rows);
 }
+constexpr double kPatchEdgeMarginPx = 8;  // about half a patch
 }  // namespace
 
 struct StereoPersonTracker::Impl {
@@ -31,11 +32,14 @@ struct StereoPersonTracker::Impl {
   double head_above_shirt_m = 0.3;  // top of the head above the top of the shirt
   double last_stamp_s = 0;
   double last_seen_s = 0;
+  double last_range_s = 0;
   Eigen::Vector2d last_seen_O{0, 0};
   std::int64_t frames = 0;
   TrackState state = TrackState::kTracking;
   double last_confidence = 1;
   double reference_brightness = 0;  // the first frame's, for gain control
+  cv::Mat head_colours;             // of the first frame's head (skin, hair): for the silhouette
+  double other_seen_s = -1e9;       // when a candidate was last outside the gate: someone else near
 
   struct Candidate {
     cv::Rect2d box;     // full (unclipped) person box at the measured range
@@ -51,6 +55,7 @@ struct StereoPersonTracker::Impl {
     PartHistograms parts;
     double score = -std::numeric_limits<double>::infinity();
     cv::Vec2d support{0, -1};  // columns spanned by patches at the person's range (empty: lo > hi)
+    bool bearing_only = false;
   };
 
   Impl(const TrackerContext& c, const StereoPersonTrackerParams& params)
@@ -81,7 +86,7 @@ struct StereoPersonTracker::Impl {
   }
   Eigen::Matrix2d measurementCov(double z_m, const Odometry& odom) const {
     const double sx = z_m * p.lateral_sigma_px / calib.intrinsics.fx;
-    const double sz = z_m * z_m * p.disparity_sigma_px / fB() + 0.05;
+    const double sz = z_m * z_m * p.disparity_sigma_px / fB() + p.range_sigma_floor_m;
     return cameraCovarianceToOdom(sx, sz, odom);
   }
   Eigen::Vector3d cameraPoint(double u_px, double z_m) const {
@@ -115,7 +120,7 @@ struct StereoPersonTracker::Impl {
       d_hi = fB() / 0.5;
     }
     d_hi = std::min(d_hi, 0.6 * frame.left.cols);
-    const auto samples = patches.measure(frame, region, d_lo, d_hi);
+    auto samples = patches.measure(frame, region, d_lo, d_hi);
     DepthAgreement a;
     if (expected_z_m > 0) {
       const double zs = std::max(0.3, expected_z_m - p.surface_to_centre_m);
@@ -123,6 +128,9 @@ struct StereoPersonTracker::Impl {
       const double tol = std::max(1.0, d_ref - fB() / (zs + gate_m));
       // The person is the tightest well-supported cluster inside the gate; the median of the
       // whole gate would drift with background or an occluder that falls inside it.
+      // A patch whose match at the person's disparity would lie left of the right image (the
+      // left image's first d columns) can only match something farther: not a measurement.
+      std::erase_if(samples, [&](const PatchSample& s) { return s.centre.x < d_ref + tol + kPatchEdgeMarginPx; });
       std::vector<PatchSample> in_gate;
       for (const auto& s : samples)
         if (std::abs(s.disparity_px - d_ref) <= tol) in_gate.push_back(s);
@@ -191,7 +199,7 @@ struct StereoPersonTracker::Impl {
     const double fx = calib.intrinsics.fx;
     double left = 0, right = 0;
     if (!appearance.silhouetteExtent(u_px, box.y, box.br().y, 0.5 * fx * p.core_width_m / z_m,
-                                     0.5 * fx * p.max_width_m / z_m, &left, &right))
+                                     0.5 * fx * p.max_width_m / z_m, &left, &right, head_colours))
       return box;
     if (support[0] <= support[1]) {
       const double margin = fx * p.depth_support_margin_m / z_m;
@@ -226,11 +234,14 @@ struct StereoPersonTracker::Impl {
     reference_brightness = AppearanceModel::meanBrightness(frame.left);
     appearance.setFrame(frame.left, cv::Rect(clipped(full | box, frame.left)));
     appearance.init(appearance.describe(full));
+    // Close up the head is out of view, and the arms' skin would be in no strip of clothes.
+    head_colours = appearance.colours(cv::Rect2d(box.x + 0.3 * box.width, box.y, 0.4 * box.width, 0.1 * box.height));
+    other_seen_s = -1e9;
     appearance.search(full, 0, 1);
     const double shirt = appearance.shirtTop(full, full.y - 0.1 * full.height, full.y + 0.6 * full.height);
     if (box.y > 1 && shirt > box.y)
       head_above_shirt_m = std::clamp((shirt - box.y) * z / K.fy, 0.1, 0.5);
-    last_stamp_s = last_seen_s = frame.stamp_s;
+    last_stamp_s = last_seen_s = last_range_s = frame.stamp_s;
     last_seen_O = kalman.position();
     frames = 0;
     state = TrackState::kTracking;
@@ -248,12 +259,14 @@ struct StereoPersonTracker::Impl {
       // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
       // the predicted range, only while the track is fresh and when nothing nearer stands in
       // the box (an occluder).
-      if (lost || t_unseen > p.bearing_only_after_s || r.closer > std::max(1, r.samples / 4)) return;
+      if (lost || frame.stamp_s - last_range_s > p.bearing_only_after_s || r.closer > std::max(1, r.samples / 4)) return;
       bearing_only = true;
+      c.bearing_only = true;
       z = z_pred;
     }
     if (!lost && std::abs(z - z_pred) > gate_m) return;
     if (!lost && !bearing_only && ratio < p.min_depth_ratio) return;
+    if (lost && ratio < p.reacquire_depth_ratio) return;
     c.z_m = z;
     c.ratio = ratio;
     c.height_m = measureHeight(c.box, z);
@@ -275,6 +288,15 @@ struct StereoPersonTracker::Impl {
     c.similarity = appearance.similarity(c.parts);
     if (c.similarity < (lost ? p.reacquire_similarity : p.min_similarity)) return;
     c.likelihood = appearance.likelihood(c.box);
+    if (lost) {
+      // A person at this range stands on the floor at the box's bottom: when what lies below
+      // looks as much like the target, the box holds part of a nearer person (one stepping out
+      // from behind an occluder, matched at a smaller size), not a whole one farther away.
+      const cv::Rect2d below(c.box.x, c.box.br().y + 0.02 * c.box.height, c.box.width, 0.2 * c.box.height);
+      if (below.br().y <= frame.left.rows &&
+          appearance.likelihood(below) > p.reacquire_below_likelihood * c.likelihood)
+        return;
+    }
     c.score = c.likelihood + 0.25 * c.similarity + 0.1 * ratio - 0.005 * c.d2;
   }
 
@@ -352,17 +374,38 @@ struct StereoPersonTracker::Impl {
     Candidate* best = nullptr;
     for (auto& c : candidates) {
       evaluate(frame, odom, c, z_pred, gate_m, lost, t_unseen);
+      if (!lost && c.d2 > p.gate_chi2) other_seen_s = frame.stamp_s;
       if (c.score > -std::numeric_limits<double>::infinity() && (!best || c.score > best->score))
         best = &c;
+    }
+    // No candidate passes the gates: the predicted range may be a stale one (a person who
+    // passed in front took it). Near the predicted bearing, re-acquire as a lost track would:
+    // by the candidate's own range, its appearance and the reach from where it was last seen.
+    bool restart = false;
+    if (!best && !lost) {
+      for (auto& c : candidates) {
+        Candidate again = c;
+        evaluate(frame, odom, again, z_pred, gate_m, true, t_unseen);
+        // Not nearer than the gate (a person nearer than the target at its bearing is what hides
+        // it), nor nearer at all with someone else about: that person passing in front.
+        const double nearer = frame.stamp_s - other_seen_s < p.other_person_memory_s ? p.restart_nearer_m : gate_m;
+        if (again.score > -std::numeric_limits<double>::infinity() && again.z_m >= z_pred - nearer &&
+            (!best || again.score > best->score)) {
+          c = again;
+          best = &c;
+        }
+      }
+      restart = best != nullptr;
     }
 
     TargetEstimate e;
     if (best) {
-      if (lost) kalman.init(best->p_O, best->R_O);
+      if (lost || restart) kalman.init(best->p_O, best->R_O);
       else kalman.update(best->p_O, best->R_O);
       appearance.update(best->parts, best->ratio);
       apparent_height_m = best->height_m;
       last_seen_s = frame.stamp_s;
+      if (!best->bearing_only) last_range_s = frame.stamp_s;
       last_seen_O = kalman.position();
       state = TrackState::kTracking;
       const Eigen::Vector3d p_C = odomToCamera(kalman.position(), pelvisY(), odom, p.mount);

@@ -87,6 +87,30 @@ TEST(AppearanceModel, SilhouetteExtentMeasuresTheWidthInThisFrame) {
   }
 }
 
+TEST(AppearanceModel, SilhouetteExtentTakesTheGivenColoursTheBackgroundLacks) {
+  // Close up, the head is out of view, and an arm held out is skin, in no strip of clothes.
+  const auto c = testCalibration();
+  const double fx = c.intrinsics.fx, z = 3.0;
+  SyntheticPerson p;
+  StereoFrame f = makeFrame(c, {p}, 0);
+  const cv::Rect2d body = personBox(c, p);
+  const cv::Rect arm(static_cast<int>(body.x) - 40, static_cast<int>(body.y + 0.3 * body.height), 41, 12);
+  f.left(arm).setTo(cv::Scalar(120, 160, 225));
+  AppearanceModel m;
+  m.setFrame(f.left, cv::Rect(0, 0, f.left.cols, f.left.rows));
+  const cv::Mat skin = m.colours(arm);
+  auto left_edge = [&](const cv::Mat& also_person) {
+    double left = 0, right = 0;
+    // Rows below the head, as when it is above the image.
+    EXPECT_TRUE(m.silhouetteExtent(body.x + 0.5 * body.width, body.y + 0.2 * body.height, body.br().y, 0.5 * fx * 0.16 / z,
+                                   0.5 * fx * 1.1 / z, &left, &right, also_person));
+    EXPECT_NEAR(right, body.br().x, 4);
+    return left;
+  };
+  EXPECT_NEAR(left_edge(cv::Mat()), body.x, 4);
+  EXPECT_NEAR(left_edge(skin), arm.x, 4);
+}
+
 TEST(AppearanceModel, GainUndoesAGlobalDropInBrightness) {
   const auto c = testCalibration();
   SyntheticPerson p;
