@@ -96,7 +96,6 @@ class DatasetRecorder : public RunObserver {
   void onStart(const ScenarioSpec& spec, const World& world) override;
   // Writes the frame's files (unless resumed). Throws OutputError naming the file it could not write.
   void onTick(const TickView& view) override;
-  bool wantsDepth() const override { return true; }
   bool wantsRightMask() const override { return true; }
 
   // Waits for the frames being written, then writes the per-sequence files (MOT, OTB, seqinfo,

@@ -55,7 +55,6 @@ class SnapshotRecorder : public RunObserver {
  public:
   SnapshotRecorder(const std::filesystem::path& dir, double at_s);
   void onTick(const TickView& view) override;
-  bool wantsDepth() const override { return true; }
   bool wantsRightMask() const override { return true; }
   bool written() const { return written_; }
 

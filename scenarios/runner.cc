@@ -14,6 +14,7 @@
 #include "control/follower.h"
 #include "sim/egl_context.h"
 #include "sim/ground_truth.h"
+#include "sim/instance_masks.h"
 #include "sim/stereo_renderer.h"
 #include "sim/world.h"
 #include "tracking/tracker.h"
@@ -153,13 +154,10 @@ RunResult Runner::run() {
   std::deque<DelayedFrame> pending;
   std::unique_ptr<TrackerThread> tracker_thread;
   StereoFrame frame;
-  cv::Mat depth, mask_left, mask_right;
+  cv::Mat depth, depth_right, mask_left, mask_right;
   size_t next_event = 0;
-  bool want_depth = false, want_right_mask = false;
-  for (auto* o : observers_) {
-    want_depth = want_depth || o->wantsDepth();
-    want_right_mask = want_right_mask || o->wantsRightMask();
-  }
+  bool want_right_mask = false;
+  for (auto* o : observers_) want_right_mask = want_right_mask || o->wantsRightMask();
   auto events = spec_.scene.light_events;
   std::sort(events.begin(), events.end(), [](auto& a, auto& b) { return a.at_s < b.at_s; });
   bool tracker_started = false;
@@ -184,7 +182,7 @@ RunResult Runner::run() {
     if (delay > 0) frame = StereoFrame{};  // the queue keeps earlier images alive
     frame.index = k;
     frame.stamp_s = t;
-    s.renderer.renderColour(frame.left, frame.right, want_depth ? &depth : nullptr);
+    s.renderer.renderColour(frame.left, frame.right, &depth, want_right_mask ? &depth_right : nullptr);
     times.render_ms.push_back(msSince(t0));
 
     // The tracker sees the frame of `delay` ticks ago, with the odometry of that moment. Once it
@@ -218,7 +216,8 @@ RunResult Runner::run() {
     }
 
     t0 = Clock::now();
-    s.renderer.renderInstances(mask_left, want_right_mask ? &mask_right : nullptr);
+    instanceMaskFromDepth(world, 0, depth, mask_left);
+    if (want_right_mask) instanceMaskFromDepth(world, 1, depth_right, mask_right);
     rec.people = labelPeople(world, mask_left, mask_right);
     rec.target = s.target;
     const PersonTruth& target = rec.people[s.target];

@@ -31,7 +31,7 @@ struct RunOptions {
 struct TickView {
   const TickRecord& record;
   const StereoFrame& frame;    // rendered this tick (the tracker may be given an older one)
-  const cv::Mat& depth_left;   // CV_32F metres, 0 = no return; empty unless an observer wants it
+  const cv::Mat& depth_left;   // CV_32F metres, 0 = no return
   const cv::Mat& mask_left;    // CV_16U person index + 1, 0 = background
   const cv::Mat& mask_right;   // empty unless an observer wants it
   const World& world;
@@ -42,9 +42,8 @@ class RunObserver {
   virtual ~RunObserver() = default;
   virtual void onStart(const ScenarioSpec& /*spec*/, const World& /*world*/) {}
   virtual void onTick(const TickView& view) = 0;
-  // What this observer reads beyond the images and the left mask; the loop renders only what
-  // some observer needs.
-  virtual bool wantsDepth() const { return false; }
+  // Whether this observer reads the right mask; the loop makes it (and reads the right depth
+  // for it) only when some observer does.
   virtual bool wantsRightMask() const { return false; }
 };
 

@@ -8,3 +8,5 @@ target_link_libraries(followsim_sim
 target_compile_definitions(followsim_sim PRIVATE
   FOLLOWSIM_DEFAULT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 followsim_warnings(followsim_sim)
+# The mask scan's row loops vectorize at -O3 only.
+set_source_files_properties(instance_masks.cc PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")

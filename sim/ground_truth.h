@@ -24,7 +24,7 @@ struct PersonTruth {
   double visible_fraction = 0;          // 0..1: share of the body's skeleton points seen in the left image
 };
 
-// Labels every person; masks are StereoRenderer::renderInstances() output of this same state.
+// Labels every person; masks are instanceMaskFromDepth() output of this same state.
 // Without a right mask (empty), in_right and box_right stay unset.
 std::vector<PersonTruth> labelPeople(const World& world, const cv::Mat& mask_left,
                                      const cv::Mat& mask_right);

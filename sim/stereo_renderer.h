@@ -1,6 +1,6 @@
 #pragma once
-// Off-screen rendering of the robot's stereo pair with MuJoCo's OpenGL renderer, and the
-// ground-truth passes (metric depth, instance masks). Needs a current EglContext.
+// Off-screen rendering of the robot's stereo pair with MuJoCo's OpenGL renderer, and the metric
+// depth of the same render. Needs a current EglContext.
 
 #include <mujoco/mujoco.h>
 
@@ -18,8 +18,6 @@ class World;
 
 // Value of "no return" in a depth image (the ray hit nothing closer than the far plane).
 inline constexpr float kNoDepth = 0.0f;
-// Value of background (no person) in an instance mask; person i is stored as i + 1.
-inline constexpr unsigned short kBackgroundId = 0;
 
 class StereoRenderer {
  public:
@@ -31,33 +29,26 @@ class StereoRenderer {
   StereoRenderer(const StereoRenderer&) = delete;
   StereoRenderer& operator=(const StereoRenderer&) = delete;
 
-  // Both colour images (BGR, 8-bit, row 0 at the top) of the world as it is now; with
-  // depth_left, also the left camera's metric depth (CV_32F metres along the optical axis,
-  // kNoDepth where nothing was hit). With camera.noise_sigma > 0 both colour images get sensor
-  // noise (addCameraNoise) keyed by the scene's seed, the tick (round(time * rate_hz)) and the
-  // camera; the depth is never noisy.
-  void renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_left);
-  // Instance masks (CV_16U: person index + 1, kBackgroundId elsewhere) of the left camera and,
-  // when mask_right is given, of the right one. Unlit flat colours, so cheaper than a colour render.
-  void renderInstances(cv::Mat& mask_left, cv::Mat* mask_right);
+  // Both colour images (BGR, 8-bit, row 0 at the top) of the world as it is now; with depth_left
+  // or depth_right, also that camera's metric depth (CV_32F metres along the optical axis,
+  // kNoDepth where nothing was hit), from the same render: instanceMaskFromDepth
+  // (sim/instance_masks.h) makes the instance masks from it. With camera.noise_sigma > 0 both
+  // colour images get sensor noise (addCameraNoise) keyed by the scene's seed, the tick
+  // (round(time * rate_hz)) and the camera; the depth is never noisy.
+  void renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_left, cv::Mat* depth_right = nullptr);
 
  private:
-  // Updates the scene for camera `which` (0 left, 1 right), culls it, and renders it. The mask
-  // pass renders only the image rectangle where people can be (mask_rect_, empty: none in view),
-  // into the corner of the buffer, by narrowing the camera's frustum to it.
-  void draw(int which, bool segmentation);
+  // Updates the scene for camera `which` (0 left, 1 right), culls it, and renders it.
+  void draw(int which);
 
   World& world_;
   int width_, height_;
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;
-  mjrContext context_;       // colour passes
-  mjrContext mask_context_;  // mask passes: coarser meshes
+  mjrContext context_;
   std::vector<unsigned char> rgb_;
   std::vector<float> zbuffer_;
-  std::vector<unsigned short> segment_to_mask_;
-  cv::Rect mask_rect_;
   double noise_sigma_ = 0, rate_hz_ = 15;
 };
 

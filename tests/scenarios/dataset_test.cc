@@ -54,7 +54,6 @@ constexpr int kFrames = 26;  // 0 .. 2.5 s at 10 Hz
 struct DepthProbe : RunObserver {
   std::vector<cv::Mat> depth;
   void onTick(const TickView& v) override { depth.push_back(v.depth_left.clone()); }
-  bool wantsDepth() const override { return true; }
 };
 
 std::string stem(int frame) {

@@ -67,7 +67,7 @@ TEST(Runner, LightEventDimsTheImagesFromItsTime) {
   ASSERT_EQ(rec.brightness.size(), 31u);
   EXPECT_LT(rec.brightness[20], 0.6 * rec.brightness[10]);
   EXPECT_NEAR(rec.brightness[10], rec.brightness[5], 0.1 * rec.brightness[5]);
-  EXPECT_FALSE(rec.saw_depth) << "depth is read back only when an observer asks for it";
+  EXPECT_TRUE(rec.saw_depth) << "the instance masks come from the depth: every observer sees it";
 }
 
 // Past its start the tracker runs on its own thread, beside the masks and labels of the same

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "sim/egl_context.h"
+#include "sim/instance_masks.h"
 #include "sim/person_model.h"
 #include "sim/stereo_renderer.h"
 #include "sim/world.h"
@@ -18,7 +19,7 @@ namespace {
 using test::oneStandingPerson;
 
 struct Frame {
-  cv::Mat left, right, depth, mask_left, mask_right;
+  cv::Mat left, right, depth, depth_right, mask_left, mask_right;
 };
 
 Frame renderAt(const SceneConfig& config, double t_s) {
@@ -27,8 +28,9 @@ Frame renderAt(const SceneConfig& config, double t_s) {
   StereoRenderer renderer(world, config.camera);
   world.advanceTo(t_s);
   Frame f;
-  renderer.renderColour(f.left, f.right, &f.depth);
-  renderer.renderInstances(f.mask_left, &f.mask_right);
+  renderer.renderColour(f.left, f.right, &f.depth, &f.depth_right);
+  instanceMaskFromDepth(world, 0, f.depth, f.mask_left);
+  instanceMaskFromDepth(world, 1, f.depth_right, f.mask_right);
   return f;
 }
 

@@ -7,6 +7,7 @@
 
 #include "sim/egl_context.h"
 #include "sim/ground_truth.h"
+#include "sim/instance_masks.h"
 #include "sim/stereo_renderer.h"
 #include "sim/world.h"
 #include "tests/sim/one_person_scene.h"
@@ -17,15 +18,16 @@ namespace {
 using test::oneStandingPerson;
 
 struct Rendered {
-  cv::Mat left, right, depth, mask_left, mask_right;
+  cv::Mat left, right, depth, depth_right, mask_left, mask_right;
   std::vector<PersonTruth> labels;
 };
 
 Rendered render(World& world, const SceneConfig& config) {
   StereoRenderer renderer(world, config.camera);
   Rendered r;
-  renderer.renderColour(r.left, r.right, &r.depth);
-  renderer.renderInstances(r.mask_left, &r.mask_right);
+  renderer.renderColour(r.left, r.right, &r.depth, &r.depth_right);
+  instanceMaskFromDepth(world, 0, r.depth, r.mask_left);
+  instanceMaskFromDepth(world, 1, r.depth_right, r.mask_right);
   r.labels = labelPeople(world, r.mask_left, r.mask_right);
   return r;
 }

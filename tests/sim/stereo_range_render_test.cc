@@ -11,6 +11,7 @@
 
 #include "sim/egl_context.h"
 #include "sim/ground_truth.h"
+#include "sim/instance_masks.h"
 #include "sim/stereo_renderer.h"
 #include "sim/world.h"
 #include "tests/sim/one_person_scene.h"
@@ -71,9 +72,10 @@ TEST(StereoRangeRender, ErrorWithinThreePercentAtTwoAndFivePercentAtFiveMetres) 
     World world(config);
     StereoRenderer renderer(world, config.camera);
     StereoFrame frame;
-    cv::Mat depth, mask_left, mask_right;
-    renderer.renderColour(frame.left, frame.right, &depth);
-    renderer.renderInstances(mask_left, &mask_right);
+    cv::Mat depth, depth_right, mask_left, mask_right;
+    renderer.renderColour(frame.left, frame.right, &depth, &depth_right);
+    instanceMaskFromDepth(world, 0, depth, mask_left);
+    instanceMaskFromDepth(world, 1, depth_right, mask_right);
     const std::vector<PersonTruth> labels = labelPeople(world, mask_left, mask_right);
     ASSERT_TRUE(labels[0].in_left);
     const cv::Rect2d& box = labels[0].box_left;
