@@ -98,7 +98,7 @@ void writeImageAtomic(const fs::path& file, const cv::Mat& image, PngKind kind) 
   if (png && (type == CV_8UC3 || type == CV_8UC1 || type == CV_16UC1)) {
     std::string bytes;
     try {
-      bytes = kind == PngKind::kLabels ? encodePngRunLength(image) : encodePng(image);
+      bytes = encodePng(image);
     } catch (const std::exception& e) {
       throw OutputError("cannot encode " + file.string() + ": " + e.what());
     }

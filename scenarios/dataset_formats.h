@@ -25,12 +25,10 @@ namespace followsim {
 // Throws OutputError (scenarios/recorders.h) naming `file` and the system's reason (e.g. "No
 // space left on device"); the temporary is removed and earlier files are kept.
 void writeFileAtomic(const std::filesystem::path& file, std::string_view bytes);
-// How writeImageAtomic compresses a PNG. 8-bit BGR, 8-bit grey and 16-bit grey images go
-// through scenarios/png_writer.h:
-//   kImage  encodePng (igzip level 1, rows unfiltered): for photos, depth and disparity.
-//   kLabels encodePngRunLength (run-length deflate): for instance masks, long runs of one value.
-// Other images go through OpenCV (zlib level 1, Sub filter; kImage with Z_FILTERED, kLabels with
-// Z_RLE).
+// How writeImageAtomic compresses a PNG. 8-bit BGR, 8-bit grey and 16-bit grey images of either
+// kind go through scenarios/png_writer.h's encodePng (igzip level 1, rows unfiltered). Other
+// images go through OpenCV (zlib level 1, Sub filter; kImage, for photos, depth and disparity,
+// with Z_FILTERED; kLabels, for instance masks, with zlib's default strategy).
 enum class PngKind { kImage, kLabels };
 // Encodes `image` by `file`'s extension (PNG: encodePng where it can, else cv::imencode) and
 // writes it with writeFileAtomic. Throws OutputError naming `file` when it cannot.

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 namespace followsim {
 
 namespace {
@@ -56,20 +58,16 @@ void filterRows(const cv::Mat& image, bool sub, std::vector<unsigned char>& out)
     dst[0] = sub ? kFilterSub : kFilterNone;
     unsigned char* d = dst + 1;
     const unsigned char* r = image.ptr<unsigned char>(y);
+    unsigned char* t = sub ? row.data() : d;
     if (type == CV_8UC3) {
-      unsigned char* t = sub ? row.data() : d;
-      for (int x = 0; x < cols; ++x) {
-        t[3 * x] = r[3 * x + 2];
-        t[3 * x + 1] = r[3 * x + 1];
-        t[3 * x + 2] = r[3 * x];
-      }
+      cv::Mat rgb(1, cols, CV_8UC3, t);
+      cv::cvtColor(image.row(y), rgb, cv::COLOR_BGR2RGB);  // SIMD, unlike a loop over pixels
       r = t;
     } else if (type == CV_16UC1) {
       const std::uint16_t* s = image.ptr<std::uint16_t>(y);
-      unsigned char* t = sub ? row.data() : d;
       for (int x = 0; x < cols; ++x) {
-        t[2 * x] = static_cast<unsigned char>(s[x] >> 8);
-        t[2 * x + 1] = static_cast<unsigned char>(s[x]);
+        const std::uint16_t big_endian = __builtin_bswap16(s[x]);
+        std::memcpy(t + 2 * x, &big_endian, 2);
       }
       r = t;
     } else if (!sub) {
@@ -80,93 +78,6 @@ void filterRows(const cv::Mat& image, bool sub, std::vector<unsigned char>& out)
     for (std::size_t i = bpp; i < row_bytes; ++i) d[i] = static_cast<unsigned char>(r[i] - r[i - bpp]);
   }
 }
-
-// Deflate with fixed Huffman codes and only matches at distance 1 and 2: run-length coding of
-// bytes and of 16-bit samples, what an instance mask needs (long runs of one id), at a fraction of
-// a general compressor's time. Writes a complete zlib stream (header, one final block, Adler-32).
-class RunLengthDeflate {
- public:
-  explicit RunLengthDeflate(std::vector<unsigned char>& out) : out_(out) {}
-
-  void compress(const unsigned char* data, std::size_t n) {
-    out_.clear();
-    out_.reserve(n / 8 + 64);
-    out_.push_back(0x78);  // CMF: deflate, 32 KiB window
-    out_.push_back(0x01);  // FLG: fastest, no dictionary; (0x78 * 256 + 0x01) % 31 == 0
-    bits(1, 1);            // BFINAL
-    bits(1, 2);            // BTYPE 01: fixed Huffman codes
-    std::size_t i = 0;
-    while (i < n) {
-      std::size_t best = 0, best_distance = 0;
-      for (std::size_t distance : {std::size_t{2}, std::size_t{1}}) {
-        if (i < distance) continue;
-        const std::size_t limit = std::min<std::size_t>(n - i, kMaxMatch);
-        std::size_t len = 0;
-        while (len < limit && data[i + len] == data[i + len - distance]) ++len;
-        if (len > best) best = len, best_distance = distance;
-        if (best == limit) break;
-      }
-      if (best >= kMinMatch) {
-        match(best, best_distance);
-        i += best;
-      } else {
-        literal(data[i]);
-        ++i;
-      }
-    }
-    code(256);  // end of block
-    flush();
-    const std::uint32_t adler = isal_adler32(1, data, n);
-    for (int shift = 24; shift >= 0; shift -= 8) out_.push_back(static_cast<unsigned char>(adler >> shift));
-  }
-
- private:
-  static constexpr std::size_t kMinMatch = 3, kMaxMatch = 258;
-
-  void bits(std::uint32_t value, int count) {  // LSB first
-    acc_ |= static_cast<std::uint64_t>(value) << used_;
-    used_ += count;
-    while (used_ >= 8) {
-      out_.push_back(static_cast<unsigned char>(acc_));
-      acc_ >>= 8;
-      used_ -= 8;
-    }
-  }
-  void flush() {
-    if (used_ > 0) out_.push_back(static_cast<unsigned char>(acc_));
-    acc_ = 0;
-    used_ = 0;
-  }
-  // Huffman codes go most significant bit first: reversed into the LSB-first stream.
-  void huffman(std::uint32_t c, int length) {
-    std::uint32_t reversed = 0;
-    for (int k = 0; k < length; ++k) reversed |= ((c >> k) & 1u) << (length - 1 - k);
-    bits(reversed, length);
-  }
-  // A symbol of the fixed literal/length alphabet (RFC 1951, 3.2.6).
-  void code(int symbol) {
-    if (symbol < 144) huffman(0x30 + symbol, 8);
-    else if (symbol < 256) huffman(0x190 + (symbol - 144), 9);
-    else if (symbol < 280) huffman(symbol - 256, 7);
-    else huffman(0xC0 + (symbol - 280), 8);
-  }
-  void literal(unsigned char b) { code(b); }
-  void match(std::size_t length, std::size_t distance) {
-    static constexpr int kBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                      31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-    static constexpr int kExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                       2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-    int k = 28;
-    while (kBase[k] > static_cast<int>(length)) --k;
-    code(257 + k);
-    if (kExtra[k] > 0) bits(static_cast<std::uint32_t>(length - kBase[k]), kExtra[k]);
-    huffman(static_cast<std::uint32_t>(distance - 1), 5);  // distance codes 0 (1) and 1 (2), no extra bits
-  }
-
-  std::vector<unsigned char>& out_;
-  std::uint64_t acc_ = 0;
-  int used_ = 0;
-};
 
 void checkImage(const cv::Mat& image) {
   const int type = image.type();
@@ -235,14 +146,6 @@ std::string encodePng(const cv::Mat& image, int level, PngFilter filter) {
   if (isal_deflate_stateless(&stream) != COMP_OK)
     throw std::runtime_error("encodePng: igzip could not compress the image");
   return assemble(image, compressed.data(), stream.total_out);
-}
-
-std::string encodePngRunLength(const cv::Mat& image) {
-  checkImage(image);
-  thread_local std::vector<unsigned char> scanlines, compressed;
-  filterRows(image, false, scanlines);
-  RunLengthDeflate(compressed).compress(scanlines.data(), scanlines.size());
-  return assemble(image, compressed.data(), compressed.size());
 }
 
 }  // namespace followsim

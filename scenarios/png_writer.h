@@ -4,19 +4,16 @@
 //
 // What it writes: a PNG signature, IHDR, one IDAT holding one zlib stream, and IEND (CRCs by
 // ISA-L's crc32_gzip_refl, the CRC-32 that PNG and gzip share); no interlace, no ancillary chunks.
-//   encodePng           rows unfiltered (or all with the Sub filter: each byte minus the byte one
-//                       pixel to its left), deflated by igzip (isal_deflate_stateless) at level 1
-//                       unless told otherwise. For photos, depth, disparity. On rendered 640x480
-//                       frames igzip level 1 takes a third of the time of libdeflate's fastest
-//                       level (colour 0.7 against 2.0 ms, depth and disparity 0.35 against 1.1 to
-//                       1.2 ms), for files 15 to 22 % larger; higher levels buy little (libdeflate
-//                       level 6 makes colour 15 % smaller than its level 1 in twice the time).
-//                       Unfiltered, because LZ77 finds the repeated spans of flat shading and
-//                       texture directly (Sub-filtered colour comes out larger and slower).
-//   encodePngRunLength  rows unfiltered, deflated with fixed Huffman codes and matches at distance
-//                       1 and 2 only (runs of one byte or one 16-bit sample). For instance masks:
-//                       long runs of one id; several times faster than any general compressor on
-//                       them and smaller than zlib's Z_RLE; poor on anything else.
+//   encodePng  rows unfiltered (or all with the Sub filter: each byte minus the byte one pixel to
+//              its left), deflated by igzip (isal_deflate_stateless) at level 1 unless told
+//              otherwise. On rendered 640x480 frames igzip level 1 takes a third of the time of
+//              libdeflate's fastest level (colour 0.7 against 2.0 ms, depth and disparity 0.35
+//              against 1.1 to 1.2 ms), for files 15 to 22 % larger; higher levels buy little
+//              (libdeflate level 6 makes colour 15 % smaller than its level 1 in twice the time).
+//              Unfiltered, because LZ77 finds the repeated spans of flat shading and texture
+//              directly (Sub-filtered colour comes out larger and slower). Instance masks too:
+//              on the challenge runs' masks igzip takes 0.13 to 0.16 ms and 3 to 8 KB, where a
+//              run-length deflate of our own took 0.36 to 0.44 ms and 5 to 8 KB.
 //
 // Supported images (anything else throws std::invalid_argument):
 //   CV_8UC3   BGR, written as 8-bit RGB (colour type 2), as cv::imwrite would
@@ -36,7 +33,5 @@ inline constexpr int kPngDefaultLevel = 1;
 // The PNG file's bytes. Thread-safe: each thread keeps its own igzip working memory.
 enum class PngFilter { kNone, kSub };
 std::string encodePng(const cv::Mat& image, int level = kPngDefaultLevel, PngFilter filter = PngFilter::kNone);
-// The PNG file's bytes, run-length coded (see above). Thread-safe.
-std::string encodePngRunLength(const cv::Mat& image);
 
 }  // namespace followsim

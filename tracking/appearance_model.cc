@@ -1,6 +1,7 @@
 #include "tracking/appearance_model.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -68,11 +69,26 @@ cv::Rect AppearanceModel::partRect(const cv::Rect2d& box, double top, double bot
 cv::Mat AppearanceModel::histogram(const cv::Rect& part) const {
   cv::Mat h = cv::Mat::zeros(1, bins(), CV_32F);
   if (part.area() <= 0 || bin_image_.empty()) return h;
-  float* hp = h.ptr<float>();
+  // Integer counts in four interleaved tables: a run of one colour then does not wait on its own
+  // last increment (the tracker's most frequent loop); the sums are exact, as float counts were.
+  thread_local std::vector<std::uint32_t> counts;
+  const int n = bins();
+  counts.assign(4 * static_cast<std::size_t>(n), 0);
+  std::uint32_t* c0 = counts.data();
+  std::uint32_t *c1 = c0 + n, *c2 = c1 + n, *c3 = c2 + n;
   for (int r = part.y; r < part.br().y; ++r) {
     const uchar* b = bin_image_.ptr<uchar>(r - roi_.y) + (part.x - roi_.x);
-    for (int c = 0; c < part.width; ++c) hp[b[c]] += 1.0f;
+    int c = 0;
+    for (; c + 4 <= part.width; c += 4) {
+      ++c0[b[c]];
+      ++c1[b[c + 1]];
+      ++c2[b[c + 2]];
+      ++c3[b[c + 3]];
+    }
+    for (; c < part.width; ++c) ++c0[b[c]];
   }
+  float* hp = h.ptr<float>();
+  for (int k = 0; k < n; ++k) hp[k] = static_cast<float>(c0[k] + c1[k] + c2[k] + c3[k]);
   h /= static_cast<double>(part.area());
   return h;
 }

@@ -68,29 +68,21 @@ TEST(PngWriter, ColourImagesDecodeToTheirBgrPixelsExactly) { expectRoundTrips(CV
 TEST(PngWriter, SixteenBitGreyImagesDecodeExactly) { expectRoundTrips(CV_16UC1, "16-bit grey"); }
 TEST(PngWriter, EightBitGreyImagesDecodeExactly) { expectRoundTrips(CV_8UC1, "8-bit grey"); }
 
-TEST(PngWriter, RunLengthCodedImagesOfEveryTypeDecodeExactly) {
-  for (int type : {CV_8UC3, CV_8UC1, CV_16UC1})
-    for (const cv::Mat& image : samples(type))
-      expectIdentical(image, decode(encodePngRunLength(image)),
-                      "run-length type " + std::to_string(type) + " " + std::to_string(image.cols) + "x" +
-                          std::to_string(image.rows));
-}
-
-TEST(PngWriter, RunLengthCodedMasksDecodeExactlyAndStaySmall) {
+TEST(PngWriter, MasksDecodeExactlyAndStaySmall) {
   // A mask as the renderer makes them: background with a few people, ids up to 300 (two bytes).
   cv::Mat mask = cv::Mat::zeros(480, 641, CV_16UC1);
   cv::rectangle(mask, cv::Rect(100, 50, 80, 300), cv::Scalar(1), cv::FILLED);
   cv::circle(mask, cv::Point(300, 240), 90, cv::Scalar(2), cv::FILLED);
   cv::rectangle(mask, cv::Rect(290, 100, 40, 370), cv::Scalar(300), cv::FILLED);
   cv::rectangle(mask, cv::Rect(630, 0, 11, 480), cv::Scalar(258), cv::FILLED);  // runs to the right border
-  const std::string png = encodePngRunLength(mask);
+  const std::string png = encodePng(mask);
   expectIdentical(mask, decode(png), "mask");
   EXPECT_LT(png.size(), 20000u);
   // Runs longer than a match (258 bytes) and runs crossing rows.
   cv::Mat long_runs(7, 1000, CV_8UC1, cv::Scalar(9));
   long_runs.row(3).setTo(0);
   long_runs.at<unsigned char>(5, 500) = 1;
-  expectIdentical(long_runs, decode(encodePngRunLength(long_runs)), "long runs");
+  expectIdentical(long_runs, decode(encodePng(long_runs)), "long runs");
 }
 
 TEST(PngWriter, EveryLevelAndARegionOfALargerImageDecodeExactly) {
@@ -100,7 +92,6 @@ TEST(PngWriter, EveryLevelAndARegionOfALargerImageDecodeExactly) {
   for (int level : {0, 1, 2, 3})
     for (PngFilter filter : {PngFilter::kNone, PngFilter::kSub})
       expectIdentical(roi, decode(encodePng(roi, level, filter)), "level " + std::to_string(level));
-  expectIdentical(roi, decode(encodePngRunLength(roi)), "run-length region");
 }
 
 TEST(PngWriter, UnsupportedImagesAreRefused) {
