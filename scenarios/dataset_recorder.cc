@@ -177,8 +177,8 @@ struct DatasetRecorder::Writers {
     }
   }
 
-  // An image buffer of `size` and `type` that the writers have finished with (or a new one), so
-  // that handing a frame over costs one memcpy per image and no allocation or page faults.
+  // An image buffer of `size` and `type` that the writers have finished with (or a new one): no
+  // allocation or page faults for the images the writers make.
   cv::Mat take(cv::Size size, int type) {
     {
       std::lock_guard lock(buffers_mutex);
@@ -190,11 +190,6 @@ struct DatasetRecorder::Writers {
         }
     }
     return cv::Mat(size, type);
-  }
-  cv::Mat copy(const cv::Mat& image) {
-    cv::Mat buffer = take(image.size(), image.type());
-    image.copyTo(buffer);
-    return buffer;
   }
   // Gives buffers back for take() (their content is no longer needed); keeps those only these
   // Mats hold.
@@ -275,7 +270,7 @@ std::vector<fs::path> DatasetRecorder::frameFiles(int frame) const {
   return files;
 }
 
-void DatasetRecorder::onTick(const TickView& view) {
+void DatasetRecorder::onFrame(const TickView& view) {
   const TickRecord& r = view.record;
   if (r.index % options_.every != 0) return;
   const int frame = static_cast<int>(r.index / options_.every) + 1;
@@ -331,14 +326,13 @@ void DatasetRecorder::onTick(const TickView& view) {
   }
 
   if (writers_) writers_->raiseError();
-  // The images are the job's own: the view's are valid during this call only. Everything that
-  // can wait (depth in mm, disparity, the labels' text, encoding) is done by the writers, so
-  // this thread goes back to rendering.
+  // The job keeps references to the view's images (the loop renders the next tick into fresh
+  // buffers). Everything that can wait (depth in mm, disparity, the labels' text, encoding) is
+  // done by the writers, so this thread goes back to rendering.
   Writers* writers = writers_.get();
-  auto own = [writers](const cv::Mat& m) { return writers ? writers->copy(m) : m; };
   const double disparity_scale = 256.0 * k.fx * calibration_.baseline_m;
-  auto job = [writers, files, disparity_scale, left = own(view.frame.left), right = own(view.frame.right),
-              depth = own(view.depth_left), mask_left = own(view.mask_left), mask_right = own(view.mask_right),
+  auto job = [writers, files, disparity_scale, left = view.frame.left, right = view.frame.right,
+              depth = view.depth_left, mask_left = view.mask_left, mask_right = view.mask_right,
               labels = std::move(labels)]() mutable {
     writeImageAtomic(files[0], left);
     writeImageAtomic(files[1], right);
@@ -358,7 +352,7 @@ void DatasetRecorder::onTick(const TickView& view) {
     writeImageAtomic(files[5], mask_right, PngKind::kLabels);
     // Labels last: a frame whose labels exist had all its images written.
     writeFileAtomic(files[6], labels.dump(1) + "\n");
-    if (writers) writers->recycle({&left, &right, &depth, &mask_left, &mask_right, &depth_mm, &disparity});
+    if (writers) writers->recycle({&depth_mm, &disparity});
   };
   if (writers)
     writers->push(std::move(job));

@@ -62,9 +62,9 @@ struct DatasetOptions {
   bool resume = false;       // keep frames whose files all exist
   std::string software_version;  // for the manifest
   std::string tracker;       // the tracker that drove the robot, for the manifest
-  // Threads that encode and write frames while the run goes on (0: write in onTick itself).
+  // Threads that encode and write frames while the run goes on (0: write in onFrame itself).
   // At most `writer_threads` * 2 frames wait in memory; a write error surfaces at the next
-  // onTick() or in finish(). onTick() then only computes the labels and copies the frame's images
+  // onFrame() or in finish(). onFrame() then only computes the labels and copies the frame's images
   // into buffers the writers have finished with; depth in mm, disparity, the labels' text and
   // all encoding happen on the writers. Two suit a 2-core machine: one keeps up with the
   // renderer (encoding a 640x480 frame takes ~11 ms of CPU against ~35 ms for rendering and
@@ -94,12 +94,13 @@ class DatasetRecorder : public RunObserver {
   DatasetRecorder& operator=(const DatasetRecorder&) = delete;
 
   void onStart(const ScenarioSpec& spec, const World& world) override;
-  // Writes the frame's files (unless resumed). Throws OutputError naming the file it could not write.
-  void onTick(const TickView& view) override;
+  // Writes the frame's files (unless resumed), beside the tracker's work on this tick. Throws
+  // OutputError naming the file it could not write.
+  void onFrame(const TickView& view) override;
   bool wantsRightMask() const override { return true; }
 
   // Waits for the frames being written, then writes the per-sequence files (MOT, OTB, seqinfo,
-  // the completed manifest). Call after the run. Throws OutputError as onTick() does.
+  // the completed manifest). Call after the run. Throws OutputError as onFrame() does.
   void finish();
 
   int framesWritten() const { return written_; }

@@ -179,7 +179,10 @@ RunResult Runner::run() {
     times.physics_ms.push_back(msSince(t0));
 
     t0 = Clock::now();
-    if (delay > 0) frame = StereoFrame{};  // the queue keeps earlier images alive
+    // Render into fresh buffers where someone still holds last tick's (the delay queue, a
+    // dataset's writers): observers may keep the images they are shown without copying them.
+    for (cv::Mat* image : {&frame.left, &frame.right, &depth, &depth_right, &mask_left, &mask_right})
+      if (image->u != nullptr && image->u->refcount > 1) *image = cv::Mat();
     frame.index = k;
     frame.stamp_s = t;
     s.renderer.renderColour(frame.left, frame.right, &depth, want_right_mask ? &depth_right : nullptr);
@@ -237,6 +240,8 @@ RunResult Runner::run() {
     rec.nearest_person_m = std::numeric_limits<double>::infinity();
     for (const auto& p : rec.people)
       rec.nearest_person_m = std::min(rec.nearest_person_m, (p.p_W_pelvis.head<2>() - robot_xy).norm());
+    const TickView view{rec, frame, depth, mask_left, mask_right, world};
+    for (auto* o : observers_) o->onFrame(view);
 
     t0 = Clock::now();
     TargetInRobot target_R;
@@ -268,7 +273,6 @@ RunResult Runner::run() {
     rec.follower_mode = std::string(toString(s.follower.mode()));
     times.controller_ms.push_back(msSince(t0));
 
-    const TickView view{rec, frame, depth, mask_left, mask_right, world};
     for (auto* o : observers_) o->onTick(view);
     result.ticks.push_back(std::move(rec));
     times.tick_ms.push_back(msSince(tick_start));

@@ -27,7 +27,9 @@ struct RunOptions {
   bool tracker_thread = true;
 };
 
-// What observers see at one tick; the references are valid during the call only.
+// What observers see at one tick; the references are valid during the call only, but the
+// images' buffers are never written again once shown: an observer may keep a cv::Mat of them
+// (a reference, not a copy) past the call.
 struct TickView {
   const TickRecord& record;
   const StereoFrame& frame;    // rendered this tick (the tracker may be given an older one)
@@ -41,7 +43,12 @@ class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void onStart(const ScenarioSpec& /*spec*/, const World& /*world*/) {}
-  virtual void onTick(const TickView& view) = 0;
+  // As soon as the tick's images and ground truth are made, while the tracker may still be at
+  // work on its own thread: the record has no estimate, command or follower mode yet. For
+  // observers that need only the scene (the dataset), whose work then overlaps the tracker's.
+  virtual void onFrame(const TickView& /*view*/) {}
+  // At the end of the tick, with everything in the record.
+  virtual void onTick(const TickView& /*view*/) {}
   // Whether this observer reads the right mask; the loop makes it (and reads the right depth
   // for it) only when some observer does.
   virtual bool wantsRightMask() const { return false; }

@@ -122,14 +122,14 @@ void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_
     }
     if (depth) {
       depth->create(height_, width_, CV_32F);
+      const float near_far = znear * zfar, span = zfar - znear;
       for (int r = 0; r < height_; ++r) {
-        const float* src = zbuffer_.data() + (height_ - 1 - r) * width_;
-        float* dst = depth->ptr<float>(r);
-        for (int x = 0; x < width_; ++x) {
-          const float d = src[x];
-          // Invert the perspective depth mapping of the z-buffer.
-          dst[x] = d >= 1.0f ? kNoDepth : znear * zfar / (zfar - d * (zfar - znear));
-        }
+        const float* __restrict src = zbuffer_.data() + (height_ - 1 - r) * width_;
+        float* __restrict dst = depth->ptr<float>(r);
+        // Invert the perspective depth mapping of the z-buffer, then mark the far plane: two
+        // plain loops, which the compiler vectorizes (one with the condition it does not).
+        for (int x = 0; x < width_; ++x) dst[x] = near_far / (zfar - src[x] * span);
+        for (int x = 0; x < width_; ++x) dst[x] = src[x] >= 1.0f ? kNoDepth : dst[x];
       }
     }
   }

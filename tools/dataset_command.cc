@@ -129,7 +129,7 @@ int dataset(const DatasetArgs& args) {
           "stereo pairs/s (before {:.1f}, after {:.1f}), ratio {:.2f} ({}x{}, {})\n",
           labelled, frames_written, render, render_before, render_after, labelled / render,
           spec.scene.camera.width, spec.scene.camera.height, result.cost.gl_renderer);
-      // Where the export's time goes, mean ms per tick; "dataset" is the recorder's onTick (labels,
+      // Where the export's time goes, mean ms per tick; "dataset" is the recorder's onFrame (labels,
       // handing the frame to the writers, and waiting while their queue is full). The tracker runs
       // beside the masks and labels: the loop waits only "waited" for it.
       const StageTimes& st = result.cost.stages;

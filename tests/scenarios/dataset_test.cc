@@ -401,7 +401,7 @@ TEST_F(Dataset, ResumeRewritesExactlyTheFramesWithMissingFiles) {
 struct FolderBreaker : RunObserver {
   fs::path right;
   std::int64_t at_tick = 0;
-  void onTick(const TickView& v) override {
+  void onFrame(const TickView& v) override {  // when the recorder writes
     if (v.record.index != at_tick) return;
     fs::remove_all(right);
     std::ofstream(right) << "in the way";
@@ -412,7 +412,7 @@ TEST_F(Dataset, AWriteErrorMidRunNamesTheFileAndKeepsEarlierFrames) {
   const fs::path out = root_ / "broken" / "dataset_test";
   Runner runner(*spec_, {});
   DatasetOptions options;
-  options.writer_threads = 0;  // written in onTick: which frames exist at the break is then fixed
+  options.writer_threads = 0;  // written in onFrame: which frames exist at the break is then fixed
   DatasetRecorder recorder(out, options);
   FolderBreaker breaker;
   breaker.right = out / "right";

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "scenarios/runner.h"
 #include "scenarios/spec.h"
@@ -68,6 +70,29 @@ TEST(Runner, LightEventDimsTheImagesFromItsTime) {
   EXPECT_LT(rec.brightness[20], 0.6 * rec.brightness[10]);
   EXPECT_NEAR(rec.brightness[10], rec.brightness[5], 0.1 * rec.brightness[5]);
   EXPECT_TRUE(rec.saw_depth) << "the instance masks come from the depth: every observer sees it";
+}
+
+// onFrame comes first in every tick, with the scene's truth but before the tracker and the
+// controller have filled in the record; onTick last, with all of it.
+TEST(Runner, OnFrameComesBeforeTheEstimateAndOnTickAfterIt) {
+  struct Order : RunObserver {
+    std::vector<std::string> calls;
+    void onFrame(const TickView& v) override {
+      calls.push_back(v.record.tracker_ran ? "frame after tracker" : "frame");
+      EXPECT_FALSE(v.record.people.empty());
+    }
+    void onTick(const TickView& v) override { calls.push_back(v.record.tracker_ran ? "tick tracked" : "tick"); }
+  };
+  const ScenarioSpec spec = parseScenario(kScenario, "runner_test.yaml");
+  Runner runner(spec, {});
+  Order order;
+  runner.addObserver(order);
+  runner.run();
+  ASSERT_EQ(order.calls.size(), 62u);
+  for (size_t k = 0; k < 31; ++k) {
+    EXPECT_EQ(order.calls[2 * k], "frame") << k;
+    EXPECT_EQ(order.calls[2 * k + 1], k < 2 ? "tick" : "tick tracked") << k;  // 200 ms latency
+  }
 }
 
 // Past its start the tracker runs on its own thread, beside the masks and labels of the same
