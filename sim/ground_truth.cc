@@ -13,20 +13,29 @@ struct Extent {
   int x0 = INT_MAX, y0 = INT_MAX, x1 = -1, y1 = -1, count = 0;
 };
 
-// Bounding box and pixel count of every id in one pass.
+// Bounding box and pixel count of every id in one pass. Most of a mask is background: spans of
+// 16 pixels that are all background are skipped by one OR over them (a loop the compiler
+// vectorizes) before any pixel is looked at.
 std::vector<Extent> extents(const cv::Mat& mask, int people) {
+  constexpr int kSpan = 16;
   std::vector<Extent> e(people + 1);
   for (int r = 0; r < mask.rows; ++r) {
     const auto* row = mask.ptr<unsigned short>(r);
-    for (int x = 0; x < mask.cols; ++x) {
-      const int id = row[x];
-      if (id == 0 || id > people) continue;
-      Extent& b = e[id];
-      b.x0 = std::min(b.x0, x);
-      b.x1 = std::max(b.x1, x);
-      b.y0 = std::min(b.y0, r);
-      b.y1 = std::max(b.y1, r);
-      ++b.count;
+    for (int x0 = 0; x0 < mask.cols; x0 += kSpan) {
+      const int x1 = std::min(mask.cols, x0 + kSpan);
+      unsigned any = 0;
+      for (int x = x0; x < x1; ++x) any |= row[x];
+      if (any == 0) continue;
+      for (int x = x0; x < x1; ++x) {
+        const int id = row[x];
+        if (id == 0 || id > people) continue;
+        Extent& b = e[id];
+        b.x0 = std::min(b.x0, x);
+        b.x1 = std::max(b.x1, x);
+        b.y0 = std::min(b.y0, r);
+        b.y1 = std::max(b.y1, r);
+        ++b.count;
+      }
     }
   }
   return e;
