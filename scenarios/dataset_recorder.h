@@ -64,11 +64,12 @@ struct DatasetOptions {
   std::string tracker;       // the tracker that drove the robot, for the manifest
   // Threads that encode and write frames while the run goes on (0: write in onFrame itself).
   // At most `writer_threads` * 2 frames wait in memory; a write error surfaces at the next
-  // onFrame() or in finish(). onFrame() then only computes the labels and copies the frame's images
-  // into buffers the writers have finished with; depth in mm, disparity, the labels' text and
-  // all encoding happen on the writers. Two suit a 2-core machine: one keeps up with the
-  // renderer (encoding a 640x480 frame takes ~11 ms of CPU against ~35 ms for rendering and
-  // labelling it), the second absorbs bursts.
+  // onFrame() or in finish(). onFrame() then only computes the labels and hands the writers
+  // references to the frame's images (the loop never writes them again); depth in mm,
+  // disparity, the labels' text and all encoding happen on the writers. Two suit a 2-core
+  // machine: one keeps up with the renderer (by perf on hallway_corner_follow, a 640x480 frame
+  // takes the writers about 7 ms of CPU, rendering and labelling it about 30), the second
+  // absorbs bursts.
   int writer_threads = 2;
   // What domain randomization drew (scenarios/randomize.h), recorded in the manifest as
   // "randomization"; null (the default) for a scene as the scenario describes it.

@@ -383,12 +383,13 @@ struct StereoPersonTracker::Impl {
     // by the candidate's own range, its appearance and the reach from where it was last seen.
     bool restart = false;
     if (!best && !lost) {
+      // Not nearer than the gate (a person nearer than the target at its bearing is what hides
+      // it), and with someone else about not more than restart_nearer_m nearer than the
+      // prediction: that person passing in front.
+      const double nearer = frame.stamp_s - other_seen_s < p.other_person_memory_s ? p.restart_nearer_m : gate_m;
       for (auto& c : candidates) {
         Candidate again = c;
         evaluate(frame, odom, again, z_pred, gate_m, true, t_unseen);
-        // Not nearer than the gate (a person nearer than the target at its bearing is what hides
-        // it), nor nearer at all with someone else about: that person passing in front.
-        const double nearer = frame.stamp_s - other_seen_s < p.other_person_memory_s ? p.restart_nearer_m : gate_m;
         if (again.score > -std::numeric_limits<double>::infinity() && again.z_m >= z_pred - nearer &&
             (!best || again.score > best->score)) {
           c = again;
