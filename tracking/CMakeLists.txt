@@ -7,6 +7,8 @@ add_library(followsim_tracking STATIC
   opencv_trackers.cc
   stereo_range.cc
   ground_kalman.cc
+  assignment.cc
+  other_people.cc
   appearance_model.cc
   hog_person_detector.cc
   stereo_person_tracker.cc

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 
@@ -22,6 +23,7 @@ struct StereoPersonTracker::Impl {
   GroundKalman kalman;
   AppearanceModel appearance;
   HogPersonDetector hog;
+  OtherPeople others;  // everyone near the target who is not the target
 
   double person_height_m = 1.75;
   double person_width_m = 0.5;
@@ -39,6 +41,7 @@ struct StereoPersonTracker::Impl {
   double other_seen_s = -1e9;       // when a candidate was last outside the gate: someone else near
 
   struct Candidate {
+    cv::Rect2d hit_box;  // as the search or the detector found it
     cv::Rect2d box;     // full (unclipped) person box at the measured range
     double u_px = 0;    // centre column
     double z_m = 0;     // range of the person's centre
@@ -53,6 +56,7 @@ struct StereoPersonTracker::Impl {
     double score = -std::numeric_limits<double>::infinity();
     cv::Vec2d support{0, -1};  // columns spanned by patches at the person's range (empty: lo > hi)
     bool bearing_only = false;
+    bool claimed = false;  // passed the target's gates, but another person's track explains it better
   };
 
   Impl(const TrackerContext& c, const StereoPersonTrackerParams& params)
@@ -61,7 +65,8 @@ struct StereoPersonTracker::Impl {
         range(c.calibration, params.stereo),
         kalman(params.kalman),
         appearance(params.appearance),
-        hog(params.hog) {}
+        hog(params.hog),
+        others(params.others) {}
 
   double fB() const { return calib.intrinsics.fx * calib.baseline_m; }
   double pelvisHeight() const { return p.pelvis_height_frac * person_height_m; }
@@ -285,6 +290,8 @@ struct StereoPersonTracker::Impl {
                                                  p.head_strip_width_frac * box.width,
                                                  p.head_strip_height_frac * box.height));
     other_seen_s = -1e9;
+    others.clear();
+    others.predict(frame.stamp_s);
     appearance.search(full, 0, 1);
     const double shirt =
         appearance.shirtTop(full, full.y - p.shirt_search_above_frac * full.height,
@@ -355,10 +362,44 @@ struct StereoPersonTracker::Impl {
               p.score_depth_ratio_weight * ratio - p.score_mahalanobis_weight * c.d2;
   }
 
+  // A candidate that passed the target's gates but that another person's track explains better
+  // (nearer its prediction than the target's): that person, whatever its clothes.
+  void rejectIfClaimed(Candidate& c) const {
+    if (c.score == -std::numeric_limits<double>::infinity() || others.tracks().empty()) return;
+    if (others.claims({c.p_O, c.R_O}, kalman.mahalanobis2(c.p_O, c.R_O))) {
+      c.score = -std::numeric_limits<double>::infinity();
+      c.claimed = true;
+    }
+  }
+
+  // This frame's detections of people other than the target, for their tracks: every candidate
+  // but the target's and its duplicates (other placements on the target: within merge_m of its
+  // fix), at the range the target's gates measured or else at its own.
+  std::vector<PersonMeasurement> otherDetections(const StereoFrame& frame, const Odometry& odom,
+                                                 const std::vector<Candidate>& candidates,
+                                                 const Candidate* target) {
+    std::vector<PersonMeasurement> out;
+    auto add = [&](const PersonMeasurement& m) {
+      if (!target || (m.p_O - target->p_O).norm() >= p.others.merge_m) out.push_back(m);
+    };
+    for (const auto& c : candidates) {
+      if (&c == target) continue;
+      if (c.z_m > 0 && !c.bearing_only) {
+        add({c.p_O, c.R_O});
+        continue;
+      }
+      const RangeReading r = measureRange(frame, c.hit_box, 0, 0);
+      if (!r.valid || r.ratio < p.other_min_depth_ratio) continue;
+      add({cameraToOdom(cameraPoint(c.u_px, r.z_m), odom, calib.mount), measurementCov(r.z_m, odom)});
+    }
+    return out;
+  }
+
   TargetEstimate update(const StereoFrame& frame, const Odometry& odom) {
     const auto& K = calib.intrinsics;
     const cv::Mat& img = frame.left;
     kalman.predict(frame.stamp_s - last_stamp_s);
+    others.predict(frame.stamp_s);
     last_stamp_s = frame.stamp_s;
     ++frames;
     const double t_unseen = frame.stamp_s - last_seen_s;
@@ -388,6 +429,9 @@ struct StereoPersonTracker::Impl {
         std::max(0.5 * pred_box.width, p.roi_half_width_frac * K.fx * p.max_width_m / z_pred) + shift;
     cv::Rect roi(cv::Rect2d(u_pred - half, roi_top, 2 * half, pred_box.br().y - roi_top));
     if (lost) roi = cv::Rect(0, 0, img.cols, img.rows);
+    // The whole width of the rows, for the scan for look-alikes below (the local search and the
+    // silhouette look only at their own columns, all inside the region as it was).
+    if (p.scan_hits > 0) roi = cv::Rect(0, roi.y, img.cols, roi.height);
     roi &= cv::Rect(0, 0, img.cols, img.rows);
     appearance.setFrame(img, roi, gain(img));
 
@@ -397,7 +441,7 @@ struct StereoPersonTracker::Impl {
       for (const auto& hit : appearance.search(box, shift, hits)) {
         Candidate c;
         c.u_px = hit.box.x + 0.5 * hit.box.width;
-        c.box = hit.box;
+        c.box = c.hit_box = hit.box;
         candidates.push_back(c);
       }
     };
@@ -426,7 +470,7 @@ struct StereoPersonTracker::Impl {
       for (const auto& d : hog.detect(img, hog_roi, expected_h)) {
         Candidate c;
         c.u_px = d.box.x + 0.5 * d.box.width;
-        c.box = cv::Rect2d(c.u_px - 0.5 * search_box.width, d.box.y, search_box.width, d.box.height);
+        c.box = c.hit_box = cv::Rect2d(c.u_px - 0.5 * search_box.width, d.box.y, search_box.width, d.box.height);
         bool duplicate = false;
         for (const auto& o : candidates)
           duplicate = duplicate || std::abs(o.u_px - c.u_px) < p.duplicate_frac * d.box.width;
@@ -434,9 +478,28 @@ struct StereoPersonTracker::Impl {
       }
     }
 
+    // People in the target's clothes anywhere across the image, away from the target: never
+    // candidates for the target (the local search and HOG are), but detections for the other
+    // people's tracks, so that a look-alike is tracked before it reaches the target.
+    std::vector<Candidate> look_alikes;
+    if (!lost && p.scan_hits > 0) {
+      for (const auto& hit : appearance.search(boxAt(K.cx, z_pred), img.cols, p.scan_hits)) {
+        Candidate c;
+        c.u_px = hit.box.x + 0.5 * hit.box.width;
+        c.box = c.hit_box = hit.box;
+        if (std::abs(c.u_px - u_pred) < pred_box.width + shift) continue;  // the local search's
+        bool duplicate = false;
+        for (const auto& o : look_alikes)
+          duplicate = duplicate || std::abs(o.u_px - c.u_px) < 0.5 * pred_box.width;
+        if (duplicate || appearance.similarity(appearance.describe(hit.box)) < p.scan_min_similarity) continue;
+        look_alikes.push_back(c);
+      }
+    }
+
     Candidate* best = nullptr;
     for (auto& c : candidates) {
       evaluate(frame, odom, c, z_pred, gate_m, lost, t_unseen);
+      rejectIfClaimed(c);
       if (!lost && c.d2 > p.gate_chi2) other_seen_s = frame.stamp_s;
       if (c.score > -std::numeric_limits<double>::infinity() && (!best || c.score > best->score))
         best = &c;
@@ -453,6 +516,7 @@ struct StereoPersonTracker::Impl {
       for (auto& c : candidates) {
         Candidate again = c;
         evaluate(frame, odom, again, z_pred, gate_m, true, t_unseen);
+        rejectIfClaimed(again);
         if (again.score > -std::numeric_limits<double>::infinity() && again.z_m >= z_pred - nearer &&
             (!best || again.score > best->score)) {
           c = again;
@@ -463,6 +527,14 @@ struct StereoPersonTracker::Impl {
     }
 
     TargetEstimate e;
+    // The other people: this frame's other detections; new tracks only beside a target seen at
+    // its own range this frame (not one re-acquired or bearing-only, which may be someone else).
+    const bool target_fixed = best && !lost && !restart && !best->bearing_only;
+    std::optional<Eigen::Vector2d> target_p_O;
+    if (target_fixed) target_p_O = best->p_O;
+    std::vector<PersonMeasurement> detections = otherDetections(frame, odom, candidates, best);
+    for (const auto& m : otherDetections(frame, odom, look_alikes, nullptr)) detections.push_back(m);
+    others.update(detections, frame.stamp_s, target_p_O, kalman);
     if (best) {
       if (lost || restart) kalman.init(best->p_O, best->R_O);
       else kalman.update(best->p_O, best->R_O);

@@ -18,6 +18,7 @@
 #include "tracking/appearance_model.h"
 #include "tracking/ground_kalman.h"
 #include "tracking/hog_person_detector.h"
+#include "tracking/other_people.h"
 #include "tracking/stereo_range.h"
 #include "tracking/tracker.h"
 
@@ -44,6 +45,11 @@ struct StereoPersonTrackerParams {
   AppearanceParams appearance;
   StereoRangeParams stereo;        // the patch grid and the region range (the fallback)
   HogDetectorParams hog;
+  OtherPeopleParams others;        // tracks of the other people near the target
+  int scan_hits = 4;               // look-alikes looked for across the image each frame
+  double scan_min_similarity = 0.6;  // ... and how much like the target they must look
+  double other_min_depth_ratio = 0.5;  // a detection of someone else needs this share of its
+                                   // patches at its range (a compact person, not a mix of ranges)
   double min_width_m = 0.25;       // the output box's width follows the silhouette within these
   double max_width_m = 1.1;        // bounds (side views, strides, swinging arms), measured against
   double core_width_m = 0.16;      // the colours of a central strip this wide, and reaching at

@@ -1,0 +1,65 @@
+#include "tracking/other_people.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "tracking/assignment.h"
+
+namespace followsim {
+
+void OtherPeople::predict(double stamp_s) {
+  const double dt = stamp_s - stamp_s_;
+  stamp_s_ = stamp_s;
+  for (auto& t : tracks_) t.kalman.predict(dt);
+  std::erase_if(tracks_, [&](const Track& t) { return stamp_s - t.last_seen_s > params_.timeout_s; });
+}
+
+bool OtherPeople::claims(const PersonMeasurement& m, double target_d2) const {
+  for (const auto& t : tracks_) {
+    const double d2 = t.kalman.mahalanobis2(m.p_O, m.R_O);
+    if (d2 < params_.gate_chi2 && d2 < target_d2) return true;
+  }
+  return false;
+}
+
+void OtherPeople::update(const std::vector<PersonMeasurement>& detections, double stamp_s,
+                         const std::optional<Eigen::Vector2d>& target_p_O, const GroundKalman& target) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(detections.size(), std::vector<double>(tracks_.size(), inf));
+  for (std::size_t i = 0; i < detections.size(); ++i)
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+      const double d2 = tracks_[k].kalman.mahalanobis2(detections[i].p_O, detections[i].R_O);
+      if (d2 < params_.gate_chi2) cost[i][k] = d2;
+    }
+  const std::vector<int> match = assignMinCost(cost, params_.gate_chi2);
+  // Positions before this frame's updates: what a left-over detection is compared with.
+  std::vector<Eigen::Vector2d> known;
+  for (const auto& t : tracks_) known.push_back(t.kalman.position());
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    if (match[i] < 0) continue;
+    Track& t = tracks_[static_cast<std::size_t>(match[i])];
+    t.kalman.update(detections[i].p_O, detections[i].R_O);
+    t.last_seen_s = stamp_s;
+  }
+  if (target_p_O) {
+    for (std::size_t i = 0; i < detections.size(); ++i) {
+      if (match[i] >= 0 || static_cast<int>(tracks_.size()) >= params_.max_tracks) continue;
+      const PersonMeasurement& d = detections[i];
+      if ((d.p_O - *target_p_O).norm() < params_.spawn_separation_m) continue;
+      if (target.mahalanobis2(d.p_O, d.R_O) < params_.gate_chi2) continue;
+      const bool duplicate = std::any_of(known.begin(), known.end(), [&](const Eigen::Vector2d& p) {
+        return (d.p_O - p).norm() < params_.duplicate_m;
+      });
+      if (duplicate) continue;
+      Track t{GroundKalman(params_.kalman), stamp_s};
+      t.kalman.init(d.p_O, d.R_O);
+      tracks_.push_back(t);
+      known.push_back(d.p_O);
+    }
+    std::erase_if(tracks_, [&](const Track& t) {
+      return (t.kalman.position() - *target_p_O).norm() < params_.merge_m;
+    });
+  }
+}
+
+}  // namespace followsim
