@@ -50,6 +50,7 @@ std::vector<std::string> FollowerParams::validate() const {
   positive(max_alpha_radps2, "max_alpha_radps2");
   positive(safety_distance_m, "safety_distance_m");
   positive(slow_distance_m, "slow_distance_m");
+  nonNegative(stop_short_m, "stop_short_m");
   positive(distance_gain, "distance_gain");
   positive(heading_gain, "heading_gain");
   nonNegative(lost_timeout_s, "lost_timeout_s");
@@ -147,11 +148,13 @@ VelocityCommand Follower::follow(const Eigen::Vector2d& p_RT, double yaw_rad) co
   VelocityCommand c;
   c.v_mps = std::clamp(away + params_.distance_gain * (d - params_.follow_distance_m),
                        -params_.max_reverse_mps, params_.max_speed_mps);
-  // Never faster than what still brakes to a stop at slow_distance_m within max_accel, were
-  // the target to stop dead now: its walking speed is a lagging estimate, and a target that
-  // stops (to squat, to turn) must not be closed in on.
-  const double braking =
-      std::sqrt(2 * params_.max_accel_mps2 * std::max(0.0, d - params_.slow_distance_m));
+  // Never faster than what still brakes to a stop at stop_short_m inside follow distance (and
+  // not nearer than slow_distance_m) within max_accel, were the target to stop dead now: its
+  // walking speed is a lagging estimate, and a target that stops (to squat, to turn) must not
+  // be closed in on.
+  const double stop_at_m =
+      std::max(params_.slow_distance_m, params_.follow_distance_m - params_.stop_short_m);
+  const double braking = std::sqrt(2 * params_.max_accel_mps2 * std::max(0.0, d - stop_at_m));
   if (c.v_mps > 0) c.v_mps = std::min({c.v_mps, forwardCap(d), braking});
   // Turn before driving: no translation while the target is to the side or behind.
   c.v_mps *= std::max(0.0, std::cos(bearing));

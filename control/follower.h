@@ -5,8 +5,8 @@
 //
 // Following: v = (target speed away from the robot) + distance_gain * (d - follow_distance_m),
 // capped to ramp down between slow_distance_m and safety_distance_m (zero forward inside it,
-// even against max_accel_mps2) and to what still brakes to a stop at slow_distance_m were the
-// target to stop dead, and scaled by max(0, cos bearing) so it turns before driving;
+// even against max_accel_mps2) and to what still brakes to a stop at stop_short_m inside
+// follow_distance_m (never nearer than slow_distance_m) were the target to stop dead, and scaled by max(0, cos bearing) so it turns before driving;
 // omega = heading_gain * bearing + (target speed across the line of sight) / d. The target's
 // velocity is a line fit over the last 1 s of seen positions in the odometry frame.
 // Target not seen (or only predicted by the tracker): drive to the last-seen point, stopping
@@ -36,6 +36,9 @@ struct FollowerParams {
   double max_alpha_radps2 = 4.0;      // |d omega/dt| limit
   double safety_distance_m = 0.7;     // stop (no forward motion) inside this distance to the target
   double slow_distance_m = 1.1;       // forward speed ramps to zero between this and safety
+  double stop_short_m = 0.4;          // braking for a target that stops dead ends this far inside
+                                      // follow_distance_m (inside the ±0.5 m band; a camera close
+                                      // up sees too little of the person to track it)
   double distance_gain = 1.0;         // 1/s: forward speed per metre of distance error
   double heading_gain = 2.5;          // 1/s: yaw rate per radian of bearing error
   double lost_timeout_s = 8.0;        // how long to search for a lost target before stopping

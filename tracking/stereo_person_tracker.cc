@@ -309,6 +309,7 @@ struct StereoPersonTracker::Impl {
   void evaluate(const StereoFrame& frame, const Odometry& odom, Candidate& c, double z_pred,
                 double gate_m, bool lost, double t_unseen) {
     const RangeReading r = measureRange(frame, c.box, lost ? 0 : z_pred, gate_m);
+    bool stale_bearing_only = false;
     c.support = r.support;
     double z = r.z_m;
     const double ratio = r.ratio;
@@ -317,8 +318,14 @@ struct StereoPersonTracker::Impl {
       // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
       // the predicted range, only while the track is fresh and when nothing nearer stands in
       // the box (an occluder).
+      // Close up, where smooth clothes fill the patches, the range may stay unmeasurable for
+      // long: there a bearing-only candidate counts as long as it looks clearly like the target
+      // and nothing nearer stands in it at all.
       const int occluders = std::max(1, static_cast<int>(p.max_occluder_frac * r.samples));
-      if (lost || frame.stamp_s - last_range_s > p.bearing_only_after_s || r.closer > occluders) return;
+      const bool fresh = frame.stamp_s - last_range_s <= p.bearing_only_after_s;
+      const bool close_up = z_pred <= p.close_up_range_m && r.closer == 0;
+      if (lost || !(fresh || close_up) || r.closer > occluders) return;
+      stale_bearing_only = !fresh;
       bearing_only = true;
       c.bearing_only = true;
       z = z_pred;
@@ -346,7 +353,7 @@ struct StereoPersonTracker::Impl {
     }
     c.parts = appearance.describe(c.box);
     c.similarity = appearance.similarity(c.parts);
-    if (c.similarity < (lost ? p.reacquire_similarity : p.min_similarity)) return;
+    if (c.similarity < (lost || stale_bearing_only ? p.reacquire_similarity : p.min_similarity)) return;
     c.likelihood = appearance.likelihood(c.box);
     if (lost) {
       // A person at this range stands on the floor at the box's bottom: when what lies below

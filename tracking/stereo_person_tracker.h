@@ -88,7 +88,9 @@ struct StereoPersonTrackerParams {
   double depth_gate_frac = 0.10;
   double depth_gate_growth_mps = 0.5;  // the gate widens by this per second unseen
   double cluster_fraction = 0.08;  // the range is the patch cluster within +- this share of disparity
-  double bearing_only_after_s = 0.15;  // a candidate without a range counts only this soon after a fix
+  double bearing_only_after_s = 0.15;  // a candidate without a range counts only this soon after a fix,
+  double close_up_range_m = 1.5;   // ... or, predicted this near, while it looks like the target
+                                   // as a re-acquisition must and nothing nearer is in it
   double min_depth_ratio = 0.15;   // a candidate needs this share of patches at the gated depth
   double reacquire_depth_ratio = 0.5;  // ... and one that re-acquires a lost target, at its range
                                    // (a sliver beside an occluder mixes ranges: no fix to restart from)

@@ -130,6 +130,7 @@ void readController(Reader& r, const YAML::Node& n, const std::string& path, Fol
       {"max_alpha", &FollowerParams::max_alpha_radps2},
       {"safety_distance", &FollowerParams::safety_distance_m},
       {"slow_distance", &FollowerParams::slow_distance_m},
+      {"stop_short", &FollowerParams::stop_short_m},
       {"distance_gain", &FollowerParams::distance_gain},
       {"heading_gain", &FollowerParams::heading_gain},
       {"lost_timeout", &FollowerParams::lost_timeout_s},
@@ -137,7 +138,7 @@ void readController(Reader& r, const YAML::Node& n, const std::string& path, Fol
       {"last_seen_stop", &FollowerParams::last_seen_stop_m},
   };
   r.checkKeys(n, path, {"follow_distance", "max_speed", "max_reverse", "max_accel", "max_omega",
-                        "max_alpha", "safety_distance", "slow_distance", "distance_gain",
+                        "max_alpha", "safety_distance", "slow_distance", "stop_short", "distance_gain",
                         "heading_gain", "lost_timeout", "search_turn_rate", "last_seen_stop"});
   for (const auto& [name, member] : fields) {
     optionalKey(n, name, path, [&](auto& v, auto k) {

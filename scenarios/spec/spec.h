@@ -16,7 +16,7 @@
 //             oracle: {box_noise_px, range_noise_frac, latency_frames, dropout_prob,
 //                      dropout_frames, min_visible_fraction}}
 //   controller: {follow_distance, max_speed, max_reverse, max_accel, max_omega (rad/s),
-//                max_alpha (rad/s^2), safety_distance, slow_distance, distance_gain,
+//                max_alpha (rad/s^2), safety_distance, slow_distance, stop_short, distance_gain,
 //                heading_gain, lost_timeout, search_turn_rate (rad/s), last_seen_stop}
 //                -> FollowerParams
 //   people (required, non-empty, exactly one `target: true`):

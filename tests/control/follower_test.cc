@@ -173,26 +173,32 @@ TEST(Follower, BrakesInTimeWhenAWalkingTargetStopsDead) {
   // The target walks ahead, then stops dead (to squat, to turn round), at every phase of a
   // range error of up to 0.15 m that comes and goes with its gait, as the stereo tracker's does.
   // The target's speed is then a lagging estimate, so only the distance may say how fast the
-  // robot can go.
-  const FollowerParams p;
-  constexpr double kRangeError = 0.15;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const double speed : {0.9, 1.1}) {
-    for (double stop_at_s = 10.0; stop_at_s < 11.3; stop_at_s += 0.2) {
-      Follower follower(p);
-      Unicycle robot;
-      for (int k = 0; k < 16 * 15; ++k) {
-        const double t = k * kDt;
-        const Eigen::Vector2d target(p.follow_distance_m + speed * std::min(t, stop_at_s), 0.0);
-        const Eigen::Vector2d reported = target + Eigen::Vector2d(kRangeError * std::sin(2 * kPi * 0.7 * t), 0);
-        robot.apply(follower.step(seen(reported, robot), robot.odom(), kDt), kDt);
-        if (t >= stop_at_s) nearest = std::min(nearest, (target - robot.position()).norm());
+  // robot can go. At the default follow distance the robot stops by slow_distance_m; at a
+  // longer one, stop_short_m inside it (and so inside the ±0.5 m band).
+  for (const double follow_m : {1.5, 1.8}) {
+    FollowerParams p;
+    p.follow_distance_m = follow_m;
+    constexpr double kRangeError = 0.15;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const double speed : {0.9, 1.1}) {
+      for (double stop_at_s = 10.0; stop_at_s < 11.3; stop_at_s += 0.2) {
+        Follower follower(p);
+        Unicycle robot;
+        for (int k = 0; k < 16 * 15; ++k) {
+          const double t = k * kDt;
+          const Eigen::Vector2d target(p.follow_distance_m + speed * std::min(t, stop_at_s), 0.0);
+          const Eigen::Vector2d reported = target + Eigen::Vector2d(kRangeError * std::sin(2 * kPi * 0.7 * t), 0);
+          robot.apply(follower.step(seen(reported, robot), robot.odom(), kDt), kDt);
+          if (t >= stop_at_s) nearest = std::min(nearest, (target - robot.position()).norm());
+        }
       }
     }
+    // Short of where it should stop by no more than the range error and a step's travel.
+    // Without the cap (braking allowed for the target walking on) the robot came to 0.81 m at
+    // the default follow distance.
+    const double stop_at_m = std::max(p.slow_distance_m, follow_m - p.stop_short_m);
+    EXPECT_GT(nearest, stop_at_m - kRangeError - p.max_speed_mps * kDt) << "follow distance " << follow_m;
   }
-  // Short of slow_distance_m by no more than the range error and a step's travel. Without the
-  // cap (braking allowed for the target walking on) the robot came to 0.81 m.
-  EXPECT_GT(nearest, p.slow_distance_m - kRangeError - p.max_speed_mps * kDt);
 }
 
 TEST(Follower, TurnsLeftBeforeDrivingToTargetAtRightAngle) {
