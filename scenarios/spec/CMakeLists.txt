@@ -5,6 +5,7 @@ add_library(followsim_spec STATIC
   randomize.cc
   run_list.cc
   generator.cc
+  scene_clearance.cc
 )
 add_library(followsim::spec ALIAS followsim_spec)
 target_include_directories(followsim_spec PUBLIC ${PROJECT_SOURCE_DIR})

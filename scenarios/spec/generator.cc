@@ -1,6 +1,7 @@
 #include "scenarios/spec/generator.h"
 
 #include "scenarios/spec/draws.h"
+#include "scenarios/spec/scene_clearance.h"
 
 #include <fmt/format.h>
 
@@ -160,7 +161,7 @@ class FreeSpace {
 };
 
 struct WorldGeometry {
-  StaticGeometry geometry;
+  const StaticGeometry& geometry;  // the loader's too (worldStaticGeometry)
   FreeSpace free_space;
 };
 
@@ -171,12 +172,19 @@ const WorldGeometry& geometryOf(const WorldInfo& world) {
   std::lock_guard lock(mutex);
   auto& g = cache[world.name];
   if (!g) {
-    StaticGeometry geometry = StaticGeometry::fromWorld(world.name);
+    const StaticGeometry& geometry = worldStaticGeometry(world.name);
     const Eigen::Vector2d seed((world.x_min_m + world.x_max_m) / 2, (world.y_min_m + world.y_max_m) / 2);
     FreeSpace free_space(geometry, seed, bodyRadiusM(GeneratorRanges::kHeightMaxM) + kOtherMarginM);
-    g = std::make_unique<WorldGeometry>(WorldGeometry{std::move(geometry), std::move(free_space)});
+    g = std::make_unique<WorldGeometry>(WorldGeometry{geometry, std::move(free_space)});
   }
   return *g;
+}
+
+// A number as the file will hold it (num() below writes this value): millimetres and milliseconds
+// are plenty.
+double asWritten(double v) {
+  const double r = std::round(v * 1000) / 1000;
+  return r == 0 ? 0 : r;  // no "-0.000"
 }
 
 
@@ -916,22 +924,21 @@ bool peopleClearOfRobot(const Scene& scene) {
   return true;
 }
 
-// Every start and every walk of every person, and the robot's start, keep clear of the geometry.
+// Every start and every walk of every person, and the robot's start, keep clear of the geometry:
+// the loader's check (scenarios/spec/scene_clearance.h), on the numbers as the file will hold them, so
+// that every file written loads.
 bool sceneIsClear(const Context& ctx, const Scene& scene) {
-  if (!ctx.clearAt(Vec2(scene.robot.x(), scene.robot.y()), kRobotRadiusM)) return false;
-  std::vector<PersonConfig> people{scene.targetConfig()};
-  for (const auto& p : scene.others) people.push_back(p.config);
-  for (const auto& p : people) {
-    const double r = bodyRadiusM(p.height_m);
-    if (!ctx.clearAt(p.start, r)) return false;
-    Vec2 at = p.start;
-    for (const auto& step : p.path)
-      if (const auto* w = std::get_if<WalkTo>(&step)) {
-        if (!ctx.clear(at, w->to, r)) return false;
-        at = w->to;
-      }
+  SceneConfig written;
+  written.robot.start = {asWritten(scene.robot.x()), asWritten(scene.robot.y()), scene.robot.z()};
+  written.people.push_back(scene.targetConfig());
+  for (const auto& p : scene.others) written.people.push_back(p.config);
+  for (auto& p : written.people) {
+    p.height_m = asWritten(p.height_m);
+    p.start = {asWritten(p.start.x()), asWritten(p.start.y())};
+    for (auto& step : p.path)
+      if (auto* w = std::get_if<WalkTo>(&step)) w->to = {asWritten(w->to.x()), asWritten(w->to.y())};
   }
-  return true;
+  return sceneClearanceViolations(ctx.geometry, written, true).empty();
 }
 
 using TemplateFn = std::function<bool(Context&, Scene&)>;
@@ -1033,10 +1040,9 @@ const std::vector<std::pair<std::string, TemplateFn>>& templates() {
   return kTemplates;
 }
 
-// Millimetres and milliseconds are plenty; whole numbers print without decimals.
+// As asWritten() rounds; whole numbers print without decimals.
 std::string num(double v) {
-  double r = std::round(v * 1000) / 1000;
-  if (r == 0) r = 0;  // no "-0.000"
+  const double r = asWritten(v);
   if (r == std::round(r) && std::abs(r) < 1e15) return fmt::format("{}", static_cast<long long>(r));
   return fmt::format("{:.3f}", r);
 }
@@ -1129,8 +1135,6 @@ std::string sceneYaml(const Scene& scene, const std::string& template_name, cons
 }
 
 }  // namespace
-
-double bodyRadiusM(double height_m) { return 0.25 * height_m / 1.75; }
 
 std::string splitOfSeed(std::uint64_t seed) {
   if (seed >= SeedSplit::kTrainFirst && seed <= SeedSplit::kTrainLast) return "train";

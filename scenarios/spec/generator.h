@@ -8,9 +8,10 @@
 // same (template, world, seed, options) gives a byte-identical file on every platform.
 //
 // A scene is drawn whole and checked against the world's static geometry (sim/static_geometry.h,
-// compiled from models/worlds/<world>.xml): the robot's start (kRobotRadiusM), every person's
-// start and every straight walk of every path (bodyRadiusM(height)) must keep clear of walls,
-// pillars and furniture; the target's route keeps a further kWallMarginM so the robot can follow
+// compiled from models/worlds/<world>.xml) with the scenario loader's own check
+// (scenarios/spec/scene_clearance.h): the robot's start (kRobotRadiusM), every person's start and
+// every straight walk of every path (bodyRadiusM(height)) must keep clear of walls, pillars and
+// furniture; the target's route keeps a further kWallMarginM so the robot can follow
 // it. A scene that fails is drawn again from the same generator state (at most kSceneAttempts
 // times), so the result is still a function of the seed alone.
 //
@@ -27,6 +28,8 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "scenarios/spec/scene_clearance.h"  // kRobotRadiusM, bodyRadiusM and the check itself
 
 namespace followsim {
 
@@ -201,14 +204,9 @@ std::string generatedName(const std::string& template_name, const std::string& w
 
 // Scenes drawn before generateScenario gives up.
 inline constexpr int kSceneAttempts = 200;
-// The robot's footprint (circumscribes robot.xml's chassis, bumpers and wheels).
-inline constexpr double kRobotRadiusM = 0.35;
 // Further clearance the target's route keeps from walls, so the robot following it fits.
 inline constexpr double kWallMarginM = 0.3;
 // `expect: following: min_distance_min`.
 inline constexpr double kExpectMinDistanceM = 0.5;
-// A person's body radius for the clearance checks: the physics proxy's (sim/world.h), 0.25 m at
-// 1.75 m, scaled by height.
-double bodyRadiusM(double height_m);
 
 }  // namespace followsim
