@@ -50,8 +50,10 @@ people:
       - {to: [25.0, 1.0], speed: 1.1}
       - {to: [24.0, -0.8], speed: 1.1}
       - {to: [15.5, -0.8], speed: 1.1}
-      - {to: [14.0, -1.6], speed: 1.0}
-      - {to: [13.7, -4.0], speed: 1.0}
+      # These two walks brush the lobby's south walls (by up to 0.01 m and 0.09 m of the body
+      # radius); `clips:` keeps the benchmark scene as it always ran (issue 14).
+      - {to: [14.0, -1.6], speed: 1.0, clips: wall_a_south_2}
+      - {to: [13.7, -4.0], speed: 1.0, clips: wall_lobby_south_2}
 expect:
   following: {distance_rms_error_max: 0.4, min_distance_min: 0.8, within_band_min: 0.9}
   tracking: {precision_50px_min: 0.95, id_switches_max: 0, longest_loss_max_s: 2.0}

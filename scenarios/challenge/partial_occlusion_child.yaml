@@ -34,7 +34,9 @@ people:
       - {turn: 90, rate_dps: 120}
       - {wait: 4.0}
       - {turn: -90, rate_dps: 120}
-      - {to: [2.1, 4.0], speed: 1.0}
+      # Brushes pillar_square (by up to 0.06 m of the body radius) as it walks off; `clips:` keeps
+      # the run as it always was (issue 14).
+      - {to: [2.1, 4.0], speed: 1.0, clips: pillar_square}
 expect:
   following: {distance_rms_error_max: 0.8, min_distance_min: 1.2}
   tracking: {precision_50px_min: 0.99, success_50_min: 0.93, id_switches_max: 0}

@@ -1,7 +1,9 @@
 #include "scenarios/spec/spec.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "scenarios/spec/scene_clearance.h"
 #include "scenarios/spec/sweep.h"
 #include "scenarios/spec/yaml_reader.h"
 
@@ -65,13 +67,18 @@ void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraC
   });
 }
 
+// start_ok: false when a start is given that could not be read.
 void readRobot(Reader& r, const YAML::Node& n, const std::string& path, RobotConfig& robot,
-               bool& has_max_speed) {
-  if (!r.isMap(n, path)) return;
+               bool& has_max_speed, bool& start_ok) {
+  if (!r.isMap(n, path)) {
+    start_ok = false;
+    return;
+  }
   r.checkKeys(n, path, {"start", "max_speed"});
   optionalKey(n, "start", path, [&](auto& v, auto k) {
-    if (auto xs = r.numbers(v, k, 3, "[x, y, yaw_deg]"))
-      robot.start = {(*xs)[0], (*xs)[1], (*xs)[2] * kDegToRad};
+    auto xs = r.numbers(v, k, 3, "[x, y, yaw_deg]");
+    start_ok = xs.has_value();
+    if (xs) robot.start = {(*xs)[0], (*xs)[1], (*xs)[2] * kDegToRad};
   });
   optionalKey(n, "max_speed", path, [&](auto& v, auto k) {
     if (auto x = r.number(v, k, kPositive)) {
@@ -163,16 +170,16 @@ void readClothes(Reader& r, const YAML::Node& n, const std::string& path, Clothe
   }
 }
 
-// One path step: exactly one of the step keys, plus that step's options.
+// One path step: exactly one of the step keys, plus that step's options. clips: a walk's `clips:`.
 void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
-                  std::vector<PathStep>& steps) {
+                  std::vector<PathStep>& steps, std::string& clips) {
   if (!r.isMap(n, path)) return;
   static const char* const kKinds[] = {"to", "wait", "wait_until", "turn", "squat"};
   std::vector<std::string> present;
   for (const char* kind : kKinds)
     if (n[kind].IsDefined()) present.emplace_back(kind);
   if (present.size() != 1) {
-    r.checkKeys(n, path, {"to", "speed", "wait", "wait_until", "turn", "rate_dps", "squat"});
+    r.checkKeys(n, path, {"to", "speed", "clips", "wait", "wait_until", "turn", "rate_dps", "squat"});
     r.report(n, path,
              present.empty()
                  ? "a path step needs one of to, wait, wait_until, turn, squat"
@@ -182,7 +189,7 @@ void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
   }
   const std::string& kind = present.front();
   if (kind == "to") {
-    r.checkKeys(n, path, {"to", "speed"});
+    r.checkKeys(n, path, {"to", "speed", "clips"});
     WalkTo step;
     bool ok = true;
     optionalKey(n, "to", path, [&](auto& v, auto k) {
@@ -194,6 +201,17 @@ void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
       auto s = r.number(v, k, kPositive);
       ok = ok && s.has_value();
       setIf(step.speed_mps, s);
+    });
+    // A walk known to run into that geom, in a file written before walks were checked.
+    optionalKey(n, "clips", path, [&](auto& v, auto k) {
+      auto geom = r.string(v, k);
+      ok = ok && geom.has_value();
+      if (geom && geom->empty()) {
+        r.report(v, k, "must name a static geom");
+        ok = false;
+      } else if (geom) {
+        clips = *geom;
+      }
     });
     if (ok) steps.emplace_back(step);
   } else if (kind == "wait") {
@@ -223,6 +241,16 @@ void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
   }
 }
 
+// Where a person's start and path steps are in the file, for the clearance check.
+struct PersonSource {
+  bool start_read = false;
+  YAML::Node start;
+  // path[k]'s node for the steps before the first that could not be read (so person.path[k]
+  // came from path[k]); after it, where the person stands is unknown.
+  std::vector<YAML::Node> steps;
+  std::vector<std::string> clips;  // per step: the geom its `clips:` names, or ""
+};
+
 // A `clothes: same_as <id>` waiting for every person to be read.
 struct SameAs {
   std::size_t person;
@@ -232,7 +260,7 @@ struct SameAs {
 };
 
 void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonConfig& person,
-                std::size_t index, std::vector<SameAs>& same_as) {
+                std::size_t index, std::vector<SameAs>& same_as, PersonSource& source) {
   r.checkKeys(n, path, {"id", "target", "height", "clothes", "start", "heading_deg", "path"});
   requiredKey(r, n, "id", path, [&](auto& v, auto k) {
     if (auto id = r.string(v, k)) {
@@ -264,7 +292,11 @@ void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonC
     r.report(v, k, "expected a map of colours or 'same_as <id>', got " + describe(v));
   });
   requiredKey(r, n, "start", path, [&](auto& v, auto k) {
-    if (auto xy = r.numbers(v, k, 2, "[x, y]")) person.start = {(*xy)[0], (*xy)[1]};
+    if (auto xy = r.numbers(v, k, 2, "[x, y]")) {
+      person.start = {(*xy)[0], (*xy)[1]};
+      source.start_read = true;
+      source.start = v;
+    }
   });
   optionalKey(n, "heading_deg", path, [&](auto& v, auto k) {
     if (auto h = r.number(v, k)) {
@@ -274,12 +306,22 @@ void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonC
   });
   optionalKey(n, "path", path, [&](auto& v, auto k) {
     if (!r.isSequence(v, k)) return;
-    for (std::size_t i = 0; i < v.size(); ++i) readPathStep(r, v[i], indexKey(k, i), person.path);
+    bool all_read = true;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::size_t before = person.path.size();
+      std::string clips;
+      readPathStep(r, v[i], indexKey(k, i), person.path, clips);
+      all_read = all_read && person.path.size() > before;
+      if (all_read) {
+        source.steps.push_back(v[i]);
+        source.clips.push_back(clips);
+      }
+    }
   });
 }
 
 void readPeople(Reader& r, const YAML::Node& n, const std::string& path,
-                std::vector<PersonConfig>& people) {
+                std::vector<PersonConfig>& people, std::vector<PersonSource>& sources) {
   if (!r.isSequence(n, path)) return;
   if (n.size() == 0) {
     r.report(n, path, "needs at least one person (the target)");
@@ -289,10 +331,11 @@ void readPeople(Reader& r, const YAML::Node& n, const std::string& path,
   std::map<std::string, std::size_t> by_id;
   std::vector<std::string> targets;
   people.resize(n.size());
+  sources.resize(n.size());
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = indexKey(path, i);
     if (!r.isMap(n[i], key)) continue;
-    readPerson(r, n[i], key, people[i], i, same_as);
+    readPerson(r, n[i], key, people[i], i, same_as, sources[i]);
     const std::string& id = people[i].id;
     if (people[i].target) targets.push_back(id.empty() ? key : "'" + id + "'");
     if (id.empty()) continue;
@@ -575,6 +618,80 @@ void readGenerated(Reader& r, const YAML::Node& n, const std::string& path, Gene
   });
 }
 
+std::string xy(const Eigen::Vector2d& p) { return fmt::format("({:.2f}, {:.2f})", p.x(), p.y()); }
+
+// The robot's start, every person's start and every walk against the world's static geometry
+// (scenarios/spec/scene_clearance.h, the generator's check), each violation reported at the key
+// that places it. Starts and steps that could not be read are left out.
+void checkClearance(Reader& r, const YAML::Node& root, const SceneConfig& scene, bool robot_start_ok,
+                    const std::vector<PersonSource>& sources) {
+  const StaticGeometry* geometry = nullptr;
+  try {
+    geometry = &worldStaticGeometry(scene.world);
+  } catch (const std::exception& e) {
+    r.report(root["world"], "world", e.what());
+    return;
+  }
+  SceneConfig checked;
+  checked.robot = scene.robot;
+  std::vector<std::size_t> index_in_file;  // of checked.people[i]
+  for (std::size_t i = 0; i < sources.size() && i < scene.people.size(); ++i) {
+    if (!sources[i].start_read) continue;
+    PersonConfig p = scene.people[i];
+    p.path.resize(sources[i].steps.size());
+    checked.people.push_back(std::move(p));
+    index_in_file.push_back(i);
+  }
+  using Kind = SceneClearanceViolation::Kind;
+  std::set<std::pair<std::size_t, std::size_t>> clipped;  // (person in file, step) that ran into something
+  for (const SceneClearanceViolation& v : sceneClearanceViolations(*geometry, checked)) {
+    const Clearance& c = v.clearance;
+    const std::string overlap = fmt::format("{:.2f} m", -c.clearance_m);
+    if (v.kind == Kind::kRobotStart) {
+      if (!robot_start_ok) continue;
+      const YAML::Node robot = root["robot"];
+      const bool given = robot.IsMap() && robot["start"].IsDefined();
+      r.report(given ? robot["start"].Mark() : root.Mark(), "robot.start",
+               fmt::format("the robot's start {}{} runs into static geom '{}': the robot's footprint "
+                           "(radius {:.2f} m) overlaps it by {}",
+                           xy(v.from), given ? "" : " (the default)", c.geom_name, v.radius_m, overlap));
+      continue;
+    }
+    const std::size_t i = index_in_file[v.person];
+    const PersonSource& source = sources[i];
+    const std::string key = indexKey("people", i);
+    const std::string person = scene.people[i].id.empty() ? key : "person '" + scene.people[i].id + "'";
+    if (v.kind == Kind::kPersonStart) {
+      r.report(source.start, joinKey(key, "start"),
+               fmt::format("{} starts at {} in static geom '{}': its body (radius {:.2f} m) overlaps it by {}",
+                           person, xy(v.from), c.geom_name, v.radius_m, overlap));
+    } else {
+      const YAML::Node step = source.steps[v.step];
+      const std::string& waived = source.clips[v.step];
+      clipped.emplace(i, v.step);
+      if (!waived.empty() && waived == c.geom_name) continue;
+      if (!waived.empty()) {
+        r.report(step["clips"], joinKey(indexKey(joinKey(key, "path"), v.step), "clips"),
+                 fmt::format("{} step {} runs into static geom '{}' at {} first, not '{}'", person, v.step,
+                             c.geom_name, xy(c.point), waived));
+        continue;
+      }
+      r.report(step["to"], joinKey(indexKey(joinKey(key, "path"), v.step), "to"),
+               fmt::format("{} step {} (the walk from {} to {}) runs into static geom '{}' at {}: its body "
+                           "(radius {:.2f} m) overlaps it by up to {}",
+                           person, v.step, xy(v.from), xy(v.to), c.geom_name, xy(c.point), v.radius_m, overlap));
+    }
+  }
+  // A waiver that no longer waives anything goes, so none lingers after a path is mended.
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    if (!sources[i].start_read) continue;
+    for (std::size_t k = 0; k < sources[i].clips.size(); ++k)
+      if (!sources[i].clips[k].empty() && !clipped.count({i, k}))
+        r.report(sources[i].steps[k]["clips"], joinKey(indexKey(joinKey(indexKey("people", i), "path"), k), "clips"),
+                 "the walk keeps clear of static geometry; remove clips: '" + sources[i].clips[k] + "'");
+  }
+}
+
 ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   ScenarioSpec spec;
   spec.file = r.file();
@@ -620,9 +737,10 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   });
   optionalKey(root, "camera", "",
               [&](auto& v, auto k) { readCamera(r, v, k, spec.scene.camera); });
-  bool robot_max_speed = false, controller_max_speed = false;
-  optionalKey(root, "robot", "",
-              [&](auto& v, auto k) { readRobot(r, v, k, spec.scene.robot, robot_max_speed); });
+  bool robot_max_speed = false, controller_max_speed = false, robot_start_ok = true;
+  optionalKey(root, "robot", "", [&](auto& v, auto k) {
+    readRobot(r, v, k, spec.scene.robot, robot_max_speed, robot_start_ok);
+  });
   optionalKey(root, "tracker", "", [&](auto& v, auto k) { readTracker(r, v, k, spec.tracker); });
   optionalKey(root, "controller", "", [&](auto& v, auto k) {
     readController(r, v, k, spec.controller, controller_max_speed);
@@ -635,14 +753,17 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
     for (const auto& problem : spec.controller.validate())
       r.report(has ? c.Mark() : root.Mark(), "controller", problem);
   }
+  std::vector<PersonSource> sources;
   requiredKey(r, root, "people", "",
-              [&](auto& v, auto k) { readPeople(r, v, k, spec.scene.people); });
+              [&](auto& v, auto k) { readPeople(r, v, k, spec.scene.people, sources); });
   optionalKey(root, "events", "", [&](auto& v, auto k) {
     readEvents(r, v, k, spec.duration_s, spec.scene.light_events);
   });
   optionalKey(root, "expect", "", [&](auto& v, auto k) { readExpectations(r, v, k, spec.expect); });
   optionalKey(root, "generated", "", [&](auto& v, auto k) { readGenerated(r, v, k, spec.generated); });
   optionalKey(root, "sweep", "", [&](auto& v, auto k) { readSweep(r, v, k, spec.scene.people, spec.sweep); });
+  // Sweeps move nobody (speed_scale changes speeds, not waypoints): the file as written is checked.
+  if (!spec.scene.world.empty()) checkClearance(r, root, spec.scene, robot_start_ok, sources);
   return spec;
 }
 

@@ -23,7 +23,7 @@
 //     - {id: str (required, unique), target: bool, height: m in [0.5, 2.5],
 //        clothes: {shirt, pants, skin, hair, shoes: [r, g, b] in 0..1} | "same_as <id>",
 //        start: [x, y] (required), heading_deg,
-//        path: [{to: [x, y], speed: m/s > 0 (1.0)} | {wait: s} | {wait_until: s} |
+//        path: [{to: [x, y], speed: m/s > 0 (1.0), clips: <geom>} | {wait: s} | {wait_until: s} |
 //               {turn: deg, rate_dps: > 0} | {squat: s > 0}]}
 //   events: [{at: s in [0, duration], lights: {intensity: >= 0}}]
 //   expect: {following: {...}, tracking: {...}, safety: {...}}  (see Expectations)
@@ -42,6 +42,14 @@
 //     wearing `same_as` it keep the file's colours).
 //
 // robot.max_speed is also the controller's max_speed unless controller.max_speed is given.
+//
+// Checked against the world (scenarios/spec/scene_clearance.h, the generator's own check): the
+// robot's start (kRobotRadiusM) and every person's start and straight walk (`to:` steps, from where
+// the previous walk ended; wait, wait_until, turn and squat are in place) must keep the body's
+// radius (bodyRadiusM(height)) clear of the world's static geoms. A violation names the person,
+// the step, the geom and the point. `clips: <geom>` on a walk accepts that it runs into that geom
+// (kept for files written before the check); the walk must then meet that geom first, and a
+// `clips:` on a walk that keeps clear is an error.
 
 #include <cstdint>
 #include <filesystem>

@@ -23,7 +23,7 @@ settle: 2.5
 world: hallway
 camera: {width: 320, height: 240, fovy_deg: 70, baseline: 0.1, mount_height: 1.1, rate_hz: 10,
          latency_ms: 50, shadows: true, antialias: 4}
-robot: {start: [1, 2, 90], max_speed: 1.0}
+robot: {start: [1, 0.5, 90], max_speed: 1.0}
 tracker:
   type: oracle
   oracle: {box_noise_px: 2.5, range_noise_frac: 0.02, latency_frames: 1, dropout_prob: 0.05,
@@ -53,13 +53,13 @@ people:
       - {wait: 2.0}
       - {squat: 1.5}
       - {turn: 90, rate_dps: 45}
-      - {to: [10, 4]}
+      - {to: [11.5, 0]}
   - id: distractor
     clothes: same_as target
-    start: [6, -2]
+    start: [13.8, -1.8]
     path:
       - {wait_until: 4.0}
-      - {to: [6, 2], speed: 1.2}
+      - {to: [13.8, 1.8], speed: 1.2}
 events:
   - {at: 12.0, lights: {intensity: 0.3}}
 expect:
@@ -113,7 +113,7 @@ TEST(ScenarioSpec, FullScenarioParsesEveryField) {
   EXPECT_EQ(c.antialias_samples, 4);
 
   EXPECT_DOUBLE_EQ(s.scene.robot.start.x(), 1);
-  EXPECT_DOUBLE_EQ(s.scene.robot.start.y(), 2);
+  EXPECT_DOUBLE_EQ(s.scene.robot.start.y(), 0.5);
   EXPECT_NEAR(s.scene.robot.start.z(), std::numbers::pi / 2, 1e-12);
   EXPECT_DOUBLE_EQ(s.scene.robot.max_speed_mps, 1.0);
 
