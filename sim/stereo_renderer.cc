@@ -14,7 +14,6 @@
 namespace followsim {
 
 namespace {
-constexpr int kMaxSceneGeoms = 4000;
 constexpr int kRobotGeomGroup = 1;  // models/robot.xml: the robot's own body is hidden from its cameras
 }  // namespace
 

@@ -21,6 +21,9 @@ inline constexpr float kNoDepth = 0.0f;
 
 class StereoRenderer {
  public:
+  // Geoms the render scene holds: the world's, the robot's and every person's must fit.
+  static constexpr int kMaxSceneGeoms = 4000;
+
   // Sizes MuJoCo's off-screen buffer to the camera and builds the GPU resources for `world`'s
   // model. Throws MujocoError when MuJoCo cannot make its context (no current GL context, or
   // the GL lacks what it needs).

@@ -44,9 +44,9 @@ followsim_module_tests(scenarios/datasets QUICK "*" LIBS followsim::datasets)
 followsim_module_tests(tools/nosim QUICK "*" LIBS followsim::datasets)
 if(FOLLOWSIM_BUILD_SIM)
   followsim_module_tests(sim QUICK "PersonScript.*:*StaticGeometry*" LIBS followsim::sim)
-  followsim_module_tests(scenarios/spec QUICK "ScenarioSpec.*:ScenarioClearance.*:ScenarioFiles.*:Sweep.*:RunList.*:*Generator*" LIBS followsim::spec)
+  followsim_module_tests(scenarios/spec QUICK "ScenarioSpec.*:ScenarioClearance.*:ScenarioBounds.*:ScenarioFiles.*:Sweep.*:RunList.*:*Generator*" LIBS followsim::spec)
   followsim_module_tests(scenarios/loop
-    QUICK "Metrics.*"
+    QUICK "Metrics.*:RenderBounds.*"
     SCENARIO "Repository/EveryScenario.*:Scenarios.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*"
     LIBS followsim::loop)
   followsim_module_tests(tools/regress QUICK "*" LIBS followsim::regress)

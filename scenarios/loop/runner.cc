@@ -142,7 +142,7 @@ RunResult Runner::run() {
   const double tick_s = 1.0 / camera.rate_hz;
   const double end_s = options_.stop_at_s >= 0 ? std::min(options_.stop_at_s, spec_.duration_s)
                                                : spec_.duration_s;
-  const auto ticks = static_cast<std::int64_t>(std::floor(end_s * camera.rate_hz + 1e-9)) + 1;
+  const std::int64_t ticks = cameraTickCount(end_s, camera.rate_hz);
   // Frames reach the tracker this many ticks late.
   const auto delay = static_cast<std::int64_t>(std::ceil(camera.latency_ms * 1e-3 * camera.rate_hz - 1e-9));
 

@@ -6,6 +6,7 @@
 #include "scenarios/spec/scene_clearance.h"
 #include "scenarios/spec/sweep.h"
 #include "scenarios/spec/yaml_reader.h"
+#include "sim/world.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,17 +36,40 @@ void setIf(double& out, std::optional<double> v) {
   if (v) out = *v;
 }
 
+constexpr const char* kRateWhy = "the physics rate: a camera tick needs a physics step";
+constexpr const char* kLatencyWhy = "a second behind the scene";
+
+// A camera rate or latency, in the file's camera: or a sweep: list.
+std::optional<double> readRate(Reader& r, const YAML::Node& v, const std::string& k) {
+  auto x = r.number(v, k, kPositive);
+  if (x && !r.atMost(v, k, *x, kMaxCameraRateHz, "Hz", kRateWhy)) return std::nullopt;
+  return x;
+}
+std::optional<double> readLatency(Reader& r, const YAML::Node& v, const std::string& k) {
+  auto x = r.number(v, k, kNonNegative);
+  if (x && !r.atMost(v, k, *x, kMaxLatencyMs, "ms", kLatencyWhy)) return std::nullopt;
+  return x;
+}
+
+// A list's length against its bound; reports a longer one (which is then not read).
+bool listWithin(Reader& r, const YAML::Node& n, const std::string& key, std::size_t max, const std::string& what,
+                const std::string& why) {
+  if (n.size() <= max) return true;
+  r.report(n, key, fmt::format("lists {} {}; at most {} ({})", n.size(), what, max, why));
+  return false;
+}
+
 void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraConfig& cam) {
   if (!r.isMap(n, path)) return;
   r.checkKeys(n, path, {"width", "height", "fovy_deg", "baseline", "mount_height", "pitch_deg", "rate_hz",
                         "latency_ms", "shadows", "antialias"});
-  const Range pixels{1, 16384};
-  optionalKey(n, "width", path, [&](auto& v, auto k) {
-    if (auto x = r.integer(v, k, pixels)) cam.width = static_cast<int>(*x);
-  });
-  optionalKey(n, "height", path, [&](auto& v, auto k) {
-    if (auto x = r.integer(v, k, pixels)) cam.height = static_cast<int>(*x);
-  });
+  for (auto [name, side] : {std::pair{"width", &cam.width}, std::pair{"height", &cam.height}}) {
+    optionalKey(n, name, path, [&](auto& v, auto k) {
+      auto x = r.integer(v, k, {1, HUGE_VAL});
+      if (x && r.atMost(v, k, static_cast<double>(*x), kMaxImageSidePx, "px", "the largest image rendered"))
+        *side = static_cast<int>(*x);
+    });
+  }
   optionalKey(n, "fovy_deg", path,
               [&](auto& v, auto k) { setIf(cam.fovy_deg, r.number(v, k, {0, 180, true, true})); });
   optionalKey(n, "baseline", path,
@@ -55,10 +79,8 @@ void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraC
   optionalKey(n, "pitch_deg", path, [&](auto& v, auto k) {
     if (auto x = r.number(v, k, {-60, 60})) cam.pitch_rad = *x * kDegToRad;
   });
-  optionalKey(n, "rate_hz", path,
-              [&](auto& v, auto k) { setIf(cam.rate_hz, r.number(v, k, kPositive)); });
-  optionalKey(n, "latency_ms", path,
-              [&](auto& v, auto k) { setIf(cam.latency_ms, r.number(v, k, kNonNegative)); });
+  optionalKey(n, "rate_hz", path, [&](auto& v, auto k) { setIf(cam.rate_hz, readRate(r, v, k)); });
+  optionalKey(n, "latency_ms", path, [&](auto& v, auto k) { setIf(cam.latency_ms, readLatency(r, v, k)); });
   optionalKey(n, "shadows", path, [&](auto& v, auto k) {
     if (auto b = r.boolean(v, k)) cam.shadows = *b;
   });
@@ -305,7 +327,7 @@ void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonC
     }
   });
   optionalKey(n, "path", path, [&](auto& v, auto k) {
-    if (!r.isSequence(v, k)) return;
+    if (!r.isSequence(v, k) || !listWithin(r, v, k, kMaxPathSteps, "steps", "per person")) return;
     bool all_read = true;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::size_t before = person.path.size();
@@ -327,6 +349,7 @@ void readPeople(Reader& r, const YAML::Node& n, const std::string& path,
     r.report(n, path, "needs at least one person (the target)");
     return;
   }
+  if (!listWithin(r, n, path, kMaxPeople, "people", "MuJoCo's stack overflows near 130")) return;
   std::vector<SameAs> same_as;
   std::map<std::string, std::size_t> by_id;
   std::vector<std::string> targets;
@@ -386,7 +409,7 @@ void readPeople(Reader& r, const YAML::Node& n, const std::string& path,
 
 void readEvents(Reader& r, const YAML::Node& n, const std::string& path, double duration_s,
                 std::vector<LightEvent>& events) {
-  if (!r.isSequence(n, path)) return;
+  if (!r.isSequence(n, path) || !listWithin(r, n, path, kMaxLightEvents, "events", "per file")) return;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = indexKey(path, i);
     const YAML::Node e = n[i];
@@ -465,9 +488,6 @@ void readExpectations(Reader& r, const YAML::Node& n, const std::string& path, E
          {"min_person_distance_min", &s.min_person_distance_min}});
 }
 
-// More runs than this from one file is almost certainly a typo (a product of long lists).
-constexpr std::size_t kMaxSweepRuns = 256;
-
 // A sweep value list: non-empty; read(item, key) returns false for an item it reported.
 template <class F>
 bool readSweepList(Reader& r, const YAML::Node& n, const std::string& path, F&& read) {
@@ -479,6 +499,8 @@ bool readSweepList(Reader& r, const YAML::Node& n, const std::string& path, F&& 
     r.report(n, path, "needs at least one value");
     return false;
   }
+  // Before the values are compared with each other (quadratic in the list's length).
+  if (!listWithin(r, n, path, kMaxSweepRuns, "values", "a file expands into at most that many runs")) return false;
   bool ok = true;
   for (std::size_t i = 0; i < n.size(); ++i) ok = read(n[i], indexKey(path, i)) && ok;
   return ok;
@@ -573,14 +595,18 @@ void readSweep(Reader& r, const YAML::Node& n, const std::string& path,
         if (s) axis.values.push_back(static_cast<double>(*s));
         return s.has_value();
       }
-      auto x = r.number(item, ik, *range);
+      auto x = name == "camera_rate_hz" ? readRate(r, item, ik)
+                : name == "latency_ms"   ? readLatency(r, item, ik)
+                                         : r.number(item, ik, *range);
       if (x) axis.values.push_back(*x);
       return x.has_value();
     });
     if (ok && distinct(r, v, k, axis.values)) axes.push_back(std::move(axis));
   }
+  // Each list holds at most kMaxSweepRuns values, so a product past the bound stops before it
+  // can overflow.
   std::size_t runs = 1;
-  for (const auto& a : axes) runs *= a.size();
+  for (const auto& a : axes) runs = runs > kMaxSweepRuns ? runs : runs * a.size();
   if (runs > kMaxSweepRuns)
     r.report(n, path, "expands into " + std::to_string(runs) + " runs; at most " +
                           std::to_string(kMaxSweepRuns) + " are allowed from one file");
@@ -618,6 +644,57 @@ void readGenerated(Reader& r, const YAML::Node& n, const std::string& path, Gene
   });
 }
 
+// What a run of the file holds at once over all its variants: camera ticks (at the fastest swept
+// rate), labels of every person at every tick, and the stereo pairs latency holds back (at the
+// fastest rate and the longest latency: the sweep's product holds that pair).
+void checkRunSize(Reader& r, const YAML::Node& root, const ScenarioSpec& spec) {
+  if (spec.duration_s <= 0) return;  // not read
+  const CameraConfig& camera = spec.scene.camera;
+  struct Value {
+    double value;
+    std::string key;
+    YAML::Mark mark;
+  };
+  const auto fileValue = [&](double v, const char* name) {
+    // IsDefined first: a missing key's node throws on anything else.
+    const YAML::Node c = root["camera"];
+    const bool given = c.IsDefined() && c.IsMap() && c[name].IsDefined();
+    return Value{v, std::string("camera.") + name, given ? c[name].Mark() : root.Mark()};
+  };
+  Value rate = fileValue(camera.rate_hz, "rate_hz"), latency = fileValue(camera.latency_ms, "latency_ms");
+  for (const SweepAxis& axis : spec.sweep) {
+    if (axis.param != "camera_rate_hz" && axis.param != "latency_ms") continue;
+    const YAML::Node list = root["sweep"][axis.param];
+    Value& worst = axis.param == "camera_rate_hz" ? rate : latency;
+    worst.value = -1;
+    for (std::size_t i = 0; i < axis.values.size(); ++i)
+      if (axis.values[i] > worst.value)
+        worst = {axis.values[i], indexKey(joinKey("sweep", axis.param), i), list[i].Mark()};
+  }
+  const std::int64_t ticks = cameraTickCount(spec.duration_s, rate.value);
+  const std::size_t people = spec.scene.people.size();
+  if (ticks > kMaxCameraTicks) {
+    r.report(root["duration"], "duration",
+             fmt::format("{} s at {} {} Hz is {} camera ticks; a run records at most {} (an hour at 60 Hz): "
+                         "shorten it or lower the rate",
+                         root["duration"].Scalar(), rate.key, rate.value, ticks, kMaxCameraTicks));
+  } else if (static_cast<std::int64_t>(people) * ticks > kMaxPersonTicks) {
+    r.report(root["people"], "people",
+             fmt::format("{} people over {} camera ticks are {} person-ticks; a run records at most {} (every "
+                         "person's labels at every tick)",
+                         people, ticks, static_cast<std::int64_t>(people) * ticks, kMaxPersonTicks));
+  }
+  // The Runner's delay: ceil(latency x rate) ticks.
+  const double held = std::ceil(latency.value * 1e-3 * rate.value - 1e-9);
+  const double bytes = held * stereoPairBytes(camera);
+  if (bytes > kMaxHeldImageBytes)
+    r.report(latency.mark, latency.key,
+             fmt::format("{} ms at {} Hz holds {} stereo pairs of {}x{} back from the tracker ({:.1f} GiB); "
+                         "at most {:.0f} GiB",
+                         latency.value, rate.value, held, camera.width, camera.height, bytes / (1 << 30),
+                         kMaxHeldImageBytes / (1 << 30)));
+}
+
 std::string xy(const Eigen::Vector2d& p) { return fmt::format("({:.2f}, {:.2f})", p.x(), p.y()); }
 
 // The robot's start, every person's start and every walk against the world's static geometry
@@ -650,7 +727,7 @@ void checkClearance(Reader& r, const YAML::Node& root, const SceneConfig& scene,
     if (v.kind == Kind::kRobotStart) {
       if (!robot_start_ok) continue;
       const YAML::Node robot = root["robot"];
-      const bool given = robot.IsMap() && robot["start"].IsDefined();
+      const bool given = robot.IsDefined() && robot.IsMap() && robot["start"].IsDefined();
       r.report(given ? robot["start"].Mark() : root.Mark(), "robot.start",
                fmt::format("the robot's start {}{} runs into static geom '{}': the robot's footprint "
                            "(radius {:.2f} m) overlaps it by {}",
@@ -718,8 +795,10 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   optionalKey(root, "seed", "", [&](auto& v, auto k) {
     if (auto s = r.unsignedInteger(v, k)) spec.scene.seed = *s;
   });
-  requiredKey(r, root, "duration", "",
-              [&](auto& v, auto k) { setIf(spec.duration_s, r.number(v, k, kPositive)); });
+  requiredKey(r, root, "duration", "", [&](auto& v, auto k) {
+    auto d = r.number(v, k, kPositive);
+    if (d && r.atMost(v, k, *d, kMaxDurationS, "s", "an hour of simulated time")) spec.duration_s = *d;
+  });
   optionalKey(root, "settle", "", [&](auto& v, auto k) {
     auto s = r.number(v, k, kNonNegative);
     if (!s) return;
@@ -762,12 +841,27 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   optionalKey(root, "expect", "", [&](auto& v, auto k) { readExpectations(r, v, k, spec.expect); });
   optionalKey(root, "generated", "", [&](auto& v, auto k) { readGenerated(r, v, k, spec.generated); });
   optionalKey(root, "sweep", "", [&](auto& v, auto k) { readSweep(r, v, k, spec.scene.people, spec.sweep); });
+  checkRunSize(r, root, spec);
   // Sweeps move nobody (speed_scale changes speeds, not waypoints): the file as written is checked.
   if (!spec.scene.world.empty()) checkClearance(r, root, spec.scene, robot_start_ok, sources);
   return spec;
 }
 
 }  // namespace
+
+static_assert(kMaxCameraRateHz == World::kPhysicsRateHz);
+
+std::int64_t cameraTickCount(double duration_s, double rate_hz) {
+  return static_cast<std::int64_t>(std::floor(duration_s * rate_hz + 1e-9)) + 1;
+}
+
+double stereoPairBytes(const CameraConfig& camera) {
+  return 2.0 * 3.0 * camera.width * camera.height;
+}
+
+std::int64_t datasetFrameCount(const ScenarioSpec& spec, int every) {
+  return (cameraTickCount(spec.duration_s, spec.scene.camera.rate_hz) - 1) / every + 1;
+}
 
 ScenarioError::ScenarioError(std::vector<std::string> problems)
     : std::runtime_error([&] {
@@ -812,6 +906,12 @@ ScenarioSpec loadScenarioAsWritten(const std::filesystem::path& file) {
   if (!in)
     throw ScenarioError({file.string() + ": cannot open scenario file (" +
                          (std::filesystem::exists(file) ? "not readable" : "no such file") + ")"});
+  // Before it is read into memory (a video or a log given by mistake).
+  std::error_code size_error;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, size_error);
+  if (!size_error && bytes > kMaxScenarioFileBytes)
+    throw ScenarioError({fmt::format("{}: {} bytes; a scenario file is at most {} MiB", file.string(), bytes,
+                                     kMaxScenarioFileBytes >> 20)});
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError({file.string() + ": cannot read scenario file"});

@@ -7,10 +7,10 @@
 // element of robot.start, `heading_deg`, `turn`, `rate_dps`, `pitch_deg`) and stored here in radians.
 //
 //   name: str (required)        description: str          seed: uint (0)
-//   duration: s > 0 (required)  settle: s in [0, duration) (3)   world: str (required)
-//   camera: {width, height: int > 0; fovy_deg in (0, 180); baseline, mount_height: m > 0;
+//   duration: s in (0, 3600] (required)  settle: s in [0, duration) (3)   world: str (required)
+//   camera: {width, height: int px in [1, 4096]; fovy_deg in (0, 180); baseline, mount_height: m > 0;
 //            pitch_deg in [-60, 60] (optical axis below the horizontal; 0);
-//            rate_hz > 0; latency_ms >= 0; shadows: bool; antialias: int samples >= 0}
+//            rate_hz in (0, 500]; latency_ms in [0, 1000]; shadows: bool; antialias: int samples in [0, 16]}
 //   robot: {start: [x, y, yaw_deg], max_speed: m/s > 0}
 //   tracker: {type: stereo|oracle|kcf|csrt|mil|boosting (or any registered tracker),
 //             oracle: {box_noise_px, range_noise_frac, latency_frames, dropout_prob,
@@ -19,13 +19,14 @@
 //                max_alpha (rad/s^2), safety_distance, slow_distance, distance_gain,
 //                heading_gain, lost_timeout, search_turn_rate (rad/s), last_seen_stop}
 //                -> FollowerParams
-//   people (required, non-empty, exactly one `target: true`):
+//   people (required, 1 to 100, exactly one `target: true`):
 //     - {id: str (required, unique), target: bool, height: m in [0.5, 2.5],
 //        clothes: {shirt, pants, skin, hair, shoes: [r, g, b] in 0..1} | "same_as <id>",
 //        start: [x, y] (required), heading_deg,
-//        path: [{to: [x, y], speed: m/s > 0 (1.0), clips: <geom>} | {wait: s} | {wait_until: s} |
+//        path (at most 1000 steps):
+//              [{to: [x, y], speed: m/s > 0 (1.0), clips: <geom>} | {wait: s} | {wait_until: s} |
 //               {turn: deg, rate_dps: > 0} | {squat: s > 0}]}
-//   events: [{at: s in [0, duration], lights: {intensity: >= 0}}]
+//   events (at most 1000): [{at: s in [0, duration], lights: {intensity: >= 0}}]
 //   expect: {following: {...}, tracking: {...}, safety: {...}}  (see Expectations)
 //   generated: {template: str (required), seed: uint (required), split: train|test|other (required),
 //               params: {name: number, ...}}
@@ -36,12 +37,21 @@
 //           clothes: {person: <id>, shirt: [[r, g, b], ...], pants: [[r, g, b], ...]}
 //                    (or a list of such maps, one per person)}
 //     Optional. Each key lists the values one parameter takes (non-empty, no value twice); the
-//     file expands into the cartesian product of the lists, one run each (scenarios/sweep.h).
+//     file expands into the cartesian product of the lists, one run each (scenarios/sweep.h), at
+//     most 256 runs. Swept camera rates and latencies keep the camera's bounds.
 //     speed_scale multiplies the speed of every `to:` step of every person; lights adds a light
 //     event at t = 0 with that intensity; shirt/pants recolour that one person only (people
 //     wearing `same_as` it keep the file's colours).
 //
 // robot.max_speed is also the controller's max_speed unless controller.max_speed is given.
+//
+// Bounds (the constants below): every size a file sets is bounded, so that a typo is an error
+// naming its key before anything is allocated, and a run's memory and time stay predictable. Beyond
+// the ranges above: a file of at most 16 MiB; at most 216001 camera ticks (duration x rate_hz + 1:
+// an hour at 60 Hz) and 10 million person-ticks (people x ticks); the stereo pairs that latency_ms
+// holds back at most 4 GiB (6 bytes a pixel). A dataset sequence holds at most 54001 frames
+// (ticks / --every: an hour at 15 Hz). Swept values count: the fastest swept rate, the longest
+// swept latency.
 //
 // Checked against the world (scenarios/spec/scene_clearance.h, the generator's own check): the
 // robot's start (kRobotRadiusM) and every person's start and straight walk (`to:` steps, from where
@@ -51,6 +61,7 @@
 // (kept for files written before the check); the walk must then meet that geom first, and a
 // `clips:` on a walk that keeps clear is an error.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -64,6 +75,38 @@
 #include "tracking/tracker.h"
 
 namespace followsim {
+
+// Bounds on what a scenario file sets; far beyond any real scenario, near enough to keep a run's
+// memory and time predictable.
+inline constexpr double kMaxDurationS = 3600;  // an hour of simulated time
+// The physics rate (World::kPhysicsRateHz): a camera tick needs a physics step to advance.
+inline constexpr double kMaxCameraRateHz = 500;
+inline constexpr int kMaxImageSidePx = 4096;    // camera.width, camera.height
+inline constexpr double kMaxLatencyMs = 1000;   // camera.latency_ms
+// A run keeps a record of every camera tick (duration x rate_hz + 1): an hour at 60 Hz.
+inline constexpr std::int64_t kMaxCameraTicks = 3600 * 60 + 1;
+// A scene of some 130 people overflows MuJoCo's stack as it compiles (tests/scenarios/loop/
+// render_bounds_test.cc); the render scene holds 4000 geoms (StereoRenderer::kMaxSceneGeoms), 14 a
+// person.
+inline constexpr std::size_t kMaxPeople = 100;
+// Every tick records each person's labels (about 200 bytes): 2 GB at most.
+inline constexpr std::int64_t kMaxPersonTicks = 10'000'000;
+inline constexpr std::size_t kMaxPathSteps = 1000;    // per person
+inline constexpr std::size_t kMaxLightEvents = 1000;  // events:
+// Stereo pairs held in memory at once (two BGR images, 6 bytes a pixel): the frames that
+// camera.latency_ms holds back from the tracker, the frames bench-trackers records.
+inline constexpr double kMaxHeldImageBytes = 4.0 * (1 << 30);
+// A sweep: more runs than this from one file is almost certainly a typo (a product of long lists).
+inline constexpr std::size_t kMaxSweepRuns = 256;
+// Frames of one dataset sequence (camera ticks / --every; some 2 MB each at 640x480): an hour at
+// 15 Hz.
+inline constexpr std::int64_t kMaxDatasetFrames = 3600 * 15 + 1;
+inline constexpr std::uintmax_t kMaxScenarioFileBytes = 16 << 20;
+
+// Camera ticks of a run of duration_s at rate_hz (the Runner's count: t = 0, 1/rate, ...).
+std::int64_t cameraTickCount(double duration_s, double rate_hz);
+// Bytes of one stereo pair (two BGR images) of a camera.
+double stereoPairBytes(const CameraConfig& camera);
 
 // Which tracker the run uses, and the oracle's degradation when it is the oracle.
 struct TrackerSpec {
@@ -136,6 +179,9 @@ struct ScenarioSpec {
   // empty for a file without sweep: and for a sweep file's base (loadScenarioAsWritten).
   std::string variant;
 };
+
+// Frames a dataset export of `spec` writes with --every `every` (>= 1): ticks 0, every, 2 x every...
+std::int64_t datasetFrameCount(const ScenarioSpec& spec, int every);
 
 // Every problem found in a scenario file, one per line, each "file:line:column: key 'k': what".
 class ScenarioError : public std::runtime_error {

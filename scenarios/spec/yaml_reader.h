@@ -186,6 +186,17 @@ class Reader {
     return n.Scalar();
   }
 
+  // Reports v above max, with the unit (may be empty) and why there is a bound; true when within.
+  bool atMost(const YAML::Node& n, const std::string& key, double v, double max, std::string_view unit,
+              std::string_view why) {
+    if (v <= max) return true;
+    std::ostringstream bound;
+    bound << max;
+    report(n, key, "must be at most " + bound.str() + (unit.empty() ? "" : " " + std::string(unit)) + " (" +
+                       std::string(why) + "), got " + (n.IsScalar() ? n.Scalar() : describe(n)));
+    return false;
+  }
+
   // A list of exactly `count` numbers, each in `range`.
   std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& key,
                                              std::size_t count, const std::string& shape,

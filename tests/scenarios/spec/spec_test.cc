@@ -388,7 +388,7 @@ people:
     path:
       - {to: [1, 1], speed: -0.5}
 )");
-  EXPECT_NE(msg.find("key 'camera.width': must be in [1, 16384], got 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("key 'camera.width': must be >= 1, got 0"), std::string::npos) << msg;
   EXPECT_NE(msg.find("key 'camera.rate_hz': must be > 0, got 0"), std::string::npos) << msg;
   EXPECT_NE(msg.find("key 'people[0].clothes.shirt[0]': must be in [0, 1], got 1.5"),
             std::string::npos)
