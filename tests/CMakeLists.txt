@@ -51,7 +51,7 @@ if(FOLLOWSIM_BUILD_SIM)
     LIBS followsim::loop)
   followsim_module_tests(tools/regress QUICK "*" LIBS followsim::regress)
   followsim_module_tests(tools
-    QUICK "Cli.MissingScenarioFileIsNamed:Cli.UnknownKeyNamesFileLineAndKey:Cli.MalformedYamlNamesFileAndLine:Regress.ListShowsTheShardOfTheSortedRunList:Regress.BadShardAndMissingPathAreBadInput:RegressSweep.ShardsOverASweepFileHoldEveryVariantOnce"
+    QUICK "CliBounds.*:Cli.MissingScenarioFileIsNamed:Cli.UnknownKeyNamesFileLineAndKey:Cli.MalformedYamlNamesFileAndLine:Regress.ListShowsTheShardOfTheSortedRunList:Regress.BadShardAndMissingPathAreBadInput:RegressSweep.ShardsOverASweepFileHoldEveryVariantOnce"
     SCENARIO "RegressThumbnails.*:ChallengeSet.*"
     LIBS followsim::loop)
 endif()

@@ -19,6 +19,11 @@ namespace followsim::tools {
 
 namespace {
 
+// Renders per measurement and measurements: a typo (--frames 1500000) is refused rather than run for
+// days.
+constexpr int kMaxBenchFrames = 10000;
+constexpr int kMaxBenchRepeats = 100;
+
 struct BenchArgs {
   std::string scenario;
   std::string variant;  // of a sweep file (scenarios/sweep.h): name, suffix after '@', or index
@@ -87,8 +92,9 @@ void registerBench(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "scenario YAML file")->required();
   cmd->add_option("--variant", args->variant,
                   "of a sweep file: the variant (full name, the part after '@', or its index); default the first");
-  cmd->add_option("--frames", args->frames, "ticks per measurement")->check(CLI::PositiveNumber);
-  cmd->add_option("--repeats", args->repeats, "measurements of each, alternating")->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", args->frames, "ticks per measurement")->check(CLI::Range(1, kMaxBenchFrames));
+  cmd->add_option("--repeats", args->repeats, "measurements of each, alternating")
+      ->check(CLI::Range(1, kMaxBenchRepeats));
   cmd->add_option("--tracker", args->tracker, "tracker for the closed loop");
   cmd->add_option("--json", args->json, "also write the figures to this JSON file");
   cmd->callback([args] { guarded([args] { return bench(*args); }); });

@@ -22,6 +22,9 @@ namespace followsim::tools {
 
 namespace {
 
+// Frames recorded: every one is kept in memory, also within kMaxHeldImageBytes (scenarios/spec/spec.h).
+constexpr int kMaxRecordedFrames = 10000;
+
 struct BenchTrackersArgs {
   std::string scenario;
   std::string variant;  // of a sweep file (scenarios/sweep.h): name, suffix after '@', or index
@@ -60,6 +63,15 @@ double percentile(std::vector<double> v, double q) {
 
 int benchTrackers(const BenchTrackersArgs& args) {
   const ScenarioSpec spec = loadScenarioVariant(args.scenario, args.variant);
+  // Every recorded pair stays in memory until the trackers have run on it.
+  const std::int64_t recorded = std::min<std::int64_t>(args.frames, cameraTickCount(spec.duration_s, spec.scene.camera.rate_hz));
+  const double bytes = static_cast<double>(recorded) * stereoPairBytes(spec.scene.camera);
+  if (bytes > kMaxHeldImageBytes)
+    throw std::invalid_argument(fmt::format(
+        "--frames {}: {} stereo pairs of {}x{} would hold {:.1f} GiB in memory; at most {:.0f} GiB (fewer frames or a "
+        "smaller image)",
+        args.frames, recorded, spec.scene.camera.width, spec.scene.camera.height, bytes / (1 << 30),
+        kMaxHeldImageBytes / (1 << 30)));
   RunOptions options;
   options.tracker = "oracle";
   options.stop_at_s = args.frames / spec.scene.camera.rate_hz;
@@ -121,7 +133,7 @@ void registerBenchTrackers(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "scenario YAML file whose frames are recorded")->required();
   cmd->add_option("--variant", args->variant,
                   "of a sweep file: the variant (full name, the part after '@', or its index); default the first");
-  cmd->add_option("--frames", args->frames, "camera ticks to record")->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", args->frames, "camera ticks to record")->check(CLI::Range(1, kMaxRecordedFrames));
   cmd->add_option("--trackers", args->trackers, "comma-separated tracker names");
   cmd->add_option("--json", args->json, "also write the figures to this JSON file");
   cmd->callback([args] { guarded([args] { return benchTrackers(*args); }); });

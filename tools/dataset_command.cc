@@ -77,6 +77,15 @@ int dataset(const DatasetArgs& args) {
       throw std::invalid_argument(fmt::format("two scenarios are named '{}' ({}): their sequences would share a folder",
                                               q.spec.name, q.file));
   if (args.every < 1) throw std::invalid_argument(fmt::format("--every {} must be at least 1", args.every));
+  // Before anything is written: a sequence that would fill the disk is refused whole.
+  for (const auto& q : sequences) {
+    const std::int64_t frames = datasetFrameCount(q.spec, args.every);
+    if (frames > kMaxDatasetFrames)
+      throw std::invalid_argument(fmt::format(
+          "{}: {} frames ({} s at {} Hz, --every {}); a sequence holds at most {} (an hour at 15 Hz): raise --every "
+          "or shorten the run",
+          q.file, frames, q.spec.duration_s, q.spec.scene.camera.rate_hz, args.every, kMaxDatasetFrames));
+  }
   prepareOutputDir(args.out);
 
   for (auto& [spec, file, sweep] : sequences) {
@@ -153,7 +162,8 @@ void registerDataset(CLI::App& app) {
   auto* cmd = app.add_subcommand("dataset", "Export labelled synthetic stereo sequences from scenarios");
   cmd->add_option("scenarios", args->scenarios, "scenario YAML files")->required();
   cmd->add_option("--out", args->out, "output folder (one subfolder per scenario)")->required();
-  cmd->add_option("--every", args->every, "write every K-th camera tick")->check(CLI::PositiveNumber);
+  cmd->add_option("--every", args->every, "write every K-th camera tick")
+      ->check(CLI::Range(1, static_cast<int>(kMaxCameraTicks)));
   cmd->add_option("--shard", args->shard, "I/N: only the scenarios at positions I, I+N, ... (0-based)");
   cmd->add_flag("--resume", args->resume, "keep frames whose files all exist");
   cmd->add_option("--tracker", args->tracker, "override the tracker that drives the robot");

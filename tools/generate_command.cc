@@ -46,13 +46,15 @@ std::vector<std::uint64_t> seedsOf(const GenerateArgs& args) {
     // A typo such as 1-1000000000 would otherwise write files until the disk is full.
     if (b - a >= kMaxSeedsPerCall)
       throw std::invalid_argument(fmt::format("--seeds {}: more than {} seeds in one call", args.seeds, kMaxSeedsPerCall));
-    for (std::uint64_t s = a; s <= b; ++s) seeds.push_back(s);
+    // Counted, not compared with b: b may be the largest seed, past which s would wrap to 0.
+    for (std::uint64_t i = 0; i <= b - a; ++i) seeds.push_back(a + i);
     return seeds;
   }
   if (args.count == 0) throw std::invalid_argument("--split needs --count N (N >= 1)");
   if (args.count > kMaxSeedsPerCall)
     throw std::invalid_argument(fmt::format("--count {}: more than {} seeds in one call", args.count, kMaxSeedsPerCall));
-  if (args.first + args.count > splitSize(args.split))
+  // Without the sum, which a huge --first would wrap.
+  if (args.first > splitSize(args.split) || args.count > splitSize(args.split) - args.first)
     throw std::invalid_argument(fmt::format("--split {} holds {} seeds; --first {} --count {} runs past its end",
                                             args.split, splitSize(args.split), args.first, args.count));
   for (std::uint64_t i = 0; i < args.count; ++i) seeds.push_back(splitSeed(args.split, args.first + i));

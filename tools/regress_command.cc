@@ -25,6 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Processes at a time: each holds an EGL context and a scene; more than this is a typo.
+constexpr int kMaxJobs = 256;
+
 struct RegressArgs {
   std::vector<std::string> paths;
   int jobs = 1;
@@ -134,7 +137,7 @@ void registerRegress(CLI::App& app) {
   cmd->add_option("paths", args->paths, "scenario files and folders (searched recursively for *.yaml); "
                                         "default: the repository's scenarios folder. A sweep file gives one "
                                         "run per variant, named <stem>@<param>=<value>,...");
-  cmd->add_option("-j,--jobs", args->jobs, "runs at a time")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("-j,--jobs", args->jobs, "runs at a time")->check(CLI::Range(1, kMaxJobs))->capture_default_str();
   cmd->add_option("--tracker", args->tracker, "override every scenario's tracker");
   cmd->add_option("--out", args->out, "output folder: summary.json, report.html, one folder per run")
       ->capture_default_str();
