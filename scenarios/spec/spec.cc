@@ -1,9 +1,12 @@
 #include "scenarios/spec/spec.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "scenarios/spec/scene_clearance.h"
 #include "scenarios/spec/sweep.h"
 #include "scenarios/spec/yaml_reader.h"
+#include "sim/world.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,17 +36,40 @@ void setIf(double& out, std::optional<double> v) {
   if (v) out = *v;
 }
 
+constexpr const char* kRateWhy = "the physics rate: a camera tick needs a physics step";
+constexpr const char* kLatencyWhy = "a second behind the scene";
+
+// A camera rate or latency, in the file's camera: or a sweep: list.
+std::optional<double> readRate(Reader& r, const YAML::Node& v, const std::string& k) {
+  auto x = r.number(v, k, kPositive);
+  if (x && !r.atMost(v, k, *x, kMaxCameraRateHz, "Hz", kRateWhy)) return std::nullopt;
+  return x;
+}
+std::optional<double> readLatency(Reader& r, const YAML::Node& v, const std::string& k) {
+  auto x = r.number(v, k, kNonNegative);
+  if (x && !r.atMost(v, k, *x, kMaxLatencyMs, "ms", kLatencyWhy)) return std::nullopt;
+  return x;
+}
+
+// A list's length against its bound; reports a longer one (which is then not read).
+bool listWithin(Reader& r, const YAML::Node& n, const std::string& key, std::size_t max, const std::string& what,
+                const std::string& why) {
+  if (n.size() <= max) return true;
+  r.report(n, key, fmt::format("lists {} {}; at most {} ({})", n.size(), what, max, why));
+  return false;
+}
+
 void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraConfig& cam) {
   if (!r.isMap(n, path)) return;
   r.checkKeys(n, path, {"width", "height", "fovy_deg", "baseline", "mount_height", "pitch_deg", "rate_hz",
                         "latency_ms", "shadows", "antialias"});
-  const Range pixels{1, 16384};
-  optionalKey(n, "width", path, [&](auto& v, auto k) {
-    if (auto x = r.integer(v, k, pixels)) cam.width = static_cast<int>(*x);
-  });
-  optionalKey(n, "height", path, [&](auto& v, auto k) {
-    if (auto x = r.integer(v, k, pixels)) cam.height = static_cast<int>(*x);
-  });
+  for (auto [name, side] : {std::pair{"width", &cam.width}, std::pair{"height", &cam.height}}) {
+    optionalKey(n, name, path, [&](auto& v, auto k) {
+      auto x = r.integer(v, k, {1, HUGE_VAL});
+      if (x && r.atMost(v, k, static_cast<double>(*x), kMaxImageSidePx, "px", "the largest image rendered"))
+        *side = static_cast<int>(*x);
+    });
+  }
   optionalKey(n, "fovy_deg", path,
               [&](auto& v, auto k) { setIf(cam.fovy_deg, r.number(v, k, {0, 180, true, true})); });
   optionalKey(n, "baseline", path,
@@ -53,10 +79,8 @@ void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraC
   optionalKey(n, "pitch_deg", path, [&](auto& v, auto k) {
     if (auto x = r.number(v, k, {-60, 60})) cam.pitch_rad = *x * kDegToRad;
   });
-  optionalKey(n, "rate_hz", path,
-              [&](auto& v, auto k) { setIf(cam.rate_hz, r.number(v, k, kPositive)); });
-  optionalKey(n, "latency_ms", path,
-              [&](auto& v, auto k) { setIf(cam.latency_ms, r.number(v, k, kNonNegative)); });
+  optionalKey(n, "rate_hz", path, [&](auto& v, auto k) { setIf(cam.rate_hz, readRate(r, v, k)); });
+  optionalKey(n, "latency_ms", path, [&](auto& v, auto k) { setIf(cam.latency_ms, readLatency(r, v, k)); });
   optionalKey(n, "shadows", path, [&](auto& v, auto k) {
     if (auto b = r.boolean(v, k)) cam.shadows = *b;
   });
@@ -65,13 +89,18 @@ void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraC
   });
 }
 
+// start_ok: false when a start is given that could not be read.
 void readRobot(Reader& r, const YAML::Node& n, const std::string& path, RobotConfig& robot,
-               bool& has_max_speed) {
-  if (!r.isMap(n, path)) return;
+               bool& has_max_speed, bool& start_ok) {
+  if (!r.isMap(n, path)) {
+    start_ok = false;
+    return;
+  }
   r.checkKeys(n, path, {"start", "max_speed"});
   optionalKey(n, "start", path, [&](auto& v, auto k) {
-    if (auto xs = r.numbers(v, k, 3, "[x, y, yaw_deg]"))
-      robot.start = {(*xs)[0], (*xs)[1], (*xs)[2] * kDegToRad};
+    auto xs = r.numbers(v, k, 3, "[x, y, yaw_deg]");
+    start_ok = xs.has_value();
+    if (xs) robot.start = {(*xs)[0], (*xs)[1], (*xs)[2] * kDegToRad};
   });
   optionalKey(n, "max_speed", path, [&](auto& v, auto k) {
     if (auto x = r.number(v, k, kPositive)) {
@@ -164,16 +193,16 @@ void readClothes(Reader& r, const YAML::Node& n, const std::string& path, Clothe
   }
 }
 
-// One path step: exactly one of the step keys, plus that step's options.
+// One path step: exactly one of the step keys, plus that step's options. clips: a walk's `clips:`.
 void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
-                  std::vector<PathStep>& steps) {
+                  std::vector<PathStep>& steps, std::string& clips) {
   if (!r.isMap(n, path)) return;
   static const char* const kKinds[] = {"to", "wait", "wait_until", "turn", "squat"};
   std::vector<std::string> present;
   for (const char* kind : kKinds)
     if (n[kind].IsDefined()) present.emplace_back(kind);
   if (present.size() != 1) {
-    r.checkKeys(n, path, {"to", "speed", "wait", "wait_until", "turn", "rate_dps", "squat"});
+    r.checkKeys(n, path, {"to", "speed", "clips", "wait", "wait_until", "turn", "rate_dps", "squat"});
     r.report(n, path,
              present.empty()
                  ? "a path step needs one of to, wait, wait_until, turn, squat"
@@ -183,7 +212,7 @@ void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
   }
   const std::string& kind = present.front();
   if (kind == "to") {
-    r.checkKeys(n, path, {"to", "speed"});
+    r.checkKeys(n, path, {"to", "speed", "clips"});
     WalkTo step;
     bool ok = true;
     optionalKey(n, "to", path, [&](auto& v, auto k) {
@@ -195,6 +224,17 @@ void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
       auto s = r.number(v, k, kPositive);
       ok = ok && s.has_value();
       setIf(step.speed_mps, s);
+    });
+    // A walk known to run into that geom, in a file written before walks were checked.
+    optionalKey(n, "clips", path, [&](auto& v, auto k) {
+      auto geom = r.string(v, k);
+      ok = ok && geom.has_value();
+      if (geom && geom->empty()) {
+        r.report(v, k, "must name a static geom");
+        ok = false;
+      } else if (geom) {
+        clips = *geom;
+      }
     });
     if (ok) steps.emplace_back(step);
   } else if (kind == "wait") {
@@ -224,6 +264,16 @@ void readPathStep(Reader& r, const YAML::Node& n, const std::string& path,
   }
 }
 
+// Where a person's start and path steps are in the file, for the clearance check.
+struct PersonSource {
+  bool start_read = false;
+  YAML::Node start;
+  // path[k]'s node for the steps before the first that could not be read (so person.path[k]
+  // came from path[k]); after it, where the person stands is unknown.
+  std::vector<YAML::Node> steps;
+  std::vector<std::string> clips;  // per step: the geom its `clips:` names, or ""
+};
+
 // A `clothes: same_as <id>` waiting for every person to be read.
 struct SameAs {
   std::size_t person;
@@ -233,7 +283,7 @@ struct SameAs {
 };
 
 void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonConfig& person,
-                std::size_t index, std::vector<SameAs>& same_as) {
+                std::size_t index, std::vector<SameAs>& same_as, PersonSource& source) {
   r.checkKeys(n, path, {"id", "target", "height", "clothes", "start", "heading_deg", "path"});
   requiredKey(r, n, "id", path, [&](auto& v, auto k) {
     if (auto id = r.string(v, k)) {
@@ -265,7 +315,11 @@ void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonC
     r.report(v, k, "expected a map of colours or 'same_as <id>', got " + describe(v));
   });
   requiredKey(r, n, "start", path, [&](auto& v, auto k) {
-    if (auto xy = r.numbers(v, k, 2, "[x, y]")) person.start = {(*xy)[0], (*xy)[1]};
+    if (auto xy = r.numbers(v, k, 2, "[x, y]")) {
+      person.start = {(*xy)[0], (*xy)[1]};
+      source.start_read = true;
+      source.start = v;
+    }
   });
   optionalKey(n, "heading_deg", path, [&](auto& v, auto k) {
     if (auto h = r.number(v, k)) {
@@ -274,26 +328,38 @@ void readPerson(Reader& r, const YAML::Node& n, const std::string& path, PersonC
     }
   });
   optionalKey(n, "path", path, [&](auto& v, auto k) {
-    if (!r.isSequence(v, k)) return;
-    for (std::size_t i = 0; i < v.size(); ++i) readPathStep(r, v[i], indexKey(k, i), person.path);
+    if (!r.isSequence(v, k) || !listWithin(r, v, k, kMaxPathSteps, "steps", "per person")) return;
+    bool all_read = true;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::size_t before = person.path.size();
+      std::string clips;
+      readPathStep(r, v[i], indexKey(k, i), person.path, clips);
+      all_read = all_read && person.path.size() > before;
+      if (all_read) {
+        source.steps.push_back(v[i]);
+        source.clips.push_back(clips);
+      }
+    }
   });
 }
 
 void readPeople(Reader& r, const YAML::Node& n, const std::string& path,
-                std::vector<PersonConfig>& people) {
+                std::vector<PersonConfig>& people, std::vector<PersonSource>& sources) {
   if (!r.isSequence(n, path)) return;
   if (n.size() == 0) {
     r.report(n, path, "needs at least one person (the target)");
     return;
   }
+  if (!listWithin(r, n, path, kMaxPeople, "people", "MuJoCo's stack overflows near 130")) return;
   std::vector<SameAs> same_as;
   std::map<std::string, std::size_t> by_id;
   std::vector<std::string> targets;
   people.resize(n.size());
+  sources.resize(n.size());
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = indexKey(path, i);
     if (!r.isMap(n[i], key)) continue;
-    readPerson(r, n[i], key, people[i], i, same_as);
+    readPerson(r, n[i], key, people[i], i, same_as, sources[i]);
     const std::string& id = people[i].id;
     if (people[i].target) targets.push_back(id.empty() ? key : "'" + id + "'");
     if (id.empty()) continue;
@@ -344,7 +410,7 @@ void readPeople(Reader& r, const YAML::Node& n, const std::string& path,
 
 void readEvents(Reader& r, const YAML::Node& n, const std::string& path, double duration_s,
                 std::vector<LightEvent>& events) {
-  if (!r.isSequence(n, path)) return;
+  if (!r.isSequence(n, path) || !listWithin(r, n, path, kMaxLightEvents, "events", "per file")) return;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = indexKey(path, i);
     const YAML::Node e = n[i];
@@ -423,9 +489,6 @@ void readExpectations(Reader& r, const YAML::Node& n, const std::string& path, E
          {"min_person_distance_min", &s.min_person_distance_min}});
 }
 
-// More runs than this from one file is almost certainly a typo (a product of long lists).
-constexpr std::size_t kMaxSweepRuns = 256;
-
 // A sweep value list: non-empty; read(item, key) returns false for an item it reported.
 template <class F>
 bool readSweepList(Reader& r, const YAML::Node& n, const std::string& path, F&& read) {
@@ -437,6 +500,8 @@ bool readSweepList(Reader& r, const YAML::Node& n, const std::string& path, F&& 
     r.report(n, path, "needs at least one value");
     return false;
   }
+  // Before the values are compared with each other (quadratic in the list's length).
+  if (!listWithin(r, n, path, kMaxSweepRuns, "values", "a file expands into at most that many runs")) return false;
   bool ok = true;
   for (std::size_t i = 0; i < n.size(); ++i) ok = read(n[i], indexKey(path, i)) && ok;
   return ok;
@@ -531,14 +596,18 @@ void readSweep(Reader& r, const YAML::Node& n, const std::string& path,
         if (s) axis.values.push_back(static_cast<double>(*s));
         return s.has_value();
       }
-      auto x = r.number(item, ik, *range);
+      auto x = name == "camera_rate_hz" ? readRate(r, item, ik)
+                : name == "latency_ms"   ? readLatency(r, item, ik)
+                                         : r.number(item, ik, *range);
       if (x) axis.values.push_back(*x);
       return x.has_value();
     });
     if (ok && distinct(r, v, k, axis.values)) axes.push_back(std::move(axis));
   }
+  // Each list holds at most kMaxSweepRuns values, so a product past the bound stops before it
+  // can overflow.
   std::size_t runs = 1;
-  for (const auto& a : axes) runs *= a.size();
+  for (const auto& a : axes) runs = runs > kMaxSweepRuns ? runs : runs * a.size();
   if (runs > kMaxSweepRuns)
     r.report(n, path, "expands into " + std::to_string(runs) + " runs; at most " +
                           std::to_string(kMaxSweepRuns) + " are allowed from one file");
@@ -576,6 +645,131 @@ void readGenerated(Reader& r, const YAML::Node& n, const std::string& path, Gene
   });
 }
 
+// What a run of the file holds at once over all its variants: camera ticks (at the fastest swept
+// rate), labels of every person at every tick, and the stereo pairs latency holds back (at the
+// fastest rate and the longest latency: the sweep's product holds that pair).
+void checkRunSize(Reader& r, const YAML::Node& root, const ScenarioSpec& spec) {
+  if (spec.duration_s <= 0) return;  // not read
+  const CameraConfig& camera = spec.scene.camera;
+  struct Value {
+    double value;
+    std::string key;
+    YAML::Mark mark;
+  };
+  const auto fileValue = [&](double v, const char* name) {
+    // IsDefined first: a missing key's node throws on anything else.
+    const YAML::Node c = root["camera"];
+    const bool given = c.IsDefined() && c.IsMap() && c[name].IsDefined();
+    return Value{v, std::string("camera.") + name, given ? c[name].Mark() : root.Mark()};
+  };
+  Value rate = fileValue(camera.rate_hz, "rate_hz"), latency = fileValue(camera.latency_ms, "latency_ms");
+  for (const SweepAxis& axis : spec.sweep) {
+    if (axis.param != "camera_rate_hz" && axis.param != "latency_ms") continue;
+    const YAML::Node list = root["sweep"][axis.param];
+    Value& worst = axis.param == "camera_rate_hz" ? rate : latency;
+    worst.value = -1;
+    for (std::size_t i = 0; i < axis.values.size(); ++i)
+      if (axis.values[i] > worst.value)
+        worst = {axis.values[i], indexKey(joinKey("sweep", axis.param), i), list[i].Mark()};
+  }
+  const std::int64_t ticks = cameraTickCount(spec.duration_s, rate.value);
+  const std::size_t people = spec.scene.people.size();
+  if (ticks > kMaxCameraTicks) {
+    r.report(root["duration"], "duration",
+             fmt::format("{} s at {} {} Hz is {} camera ticks; a run records at most {} (an hour at 60 Hz): "
+                         "shorten it or lower the rate",
+                         root["duration"].Scalar(), rate.key, rate.value, ticks, kMaxCameraTicks));
+  } else if (static_cast<std::int64_t>(people) * ticks > kMaxPersonTicks) {
+    r.report(root["people"], "people",
+             fmt::format("{} people over {} camera ticks are {} person-ticks; a run records at most {} (every "
+                         "person's labels at every tick)",
+                         people, ticks, static_cast<std::int64_t>(people) * ticks, kMaxPersonTicks));
+  }
+  // The Runner's delay: ceil(latency x rate) ticks.
+  const double held = std::ceil(latency.value * 1e-3 * rate.value - 1e-9);
+  const double bytes = held * stereoPairBytes(camera);
+  if (bytes > kMaxHeldImageBytes)
+    r.report(latency.mark, latency.key,
+             fmt::format("{} ms at {} Hz holds {} stereo pairs of {}x{} back from the tracker ({:.1f} GiB); "
+                         "at most {:.0f} GiB",
+                         latency.value, rate.value, held, camera.width, camera.height, bytes / (1 << 30),
+                         kMaxHeldImageBytes / (1 << 30)));
+}
+
+std::string xy(const Eigen::Vector2d& p) { return fmt::format("({:.2f}, {:.2f})", p.x(), p.y()); }
+
+// The robot's start, every person's start and every walk against the world's static geometry
+// (scenarios/spec/scene_clearance.h, the generator's check), each violation reported at the key
+// that places it. Starts and steps that could not be read are left out.
+void checkClearance(Reader& r, const YAML::Node& root, const SceneConfig& scene, bool robot_start_ok,
+                    const std::vector<PersonSource>& sources) {
+  const StaticGeometry* geometry = nullptr;
+  try {
+    geometry = &worldStaticGeometry(scene.world);
+  } catch (const std::exception& e) {
+    r.report(root["world"], "world", e.what());
+    return;
+  }
+  SceneConfig checked;
+  checked.robot = scene.robot;
+  std::vector<std::size_t> index_in_file;  // of checked.people[i]
+  for (std::size_t i = 0; i < sources.size() && i < scene.people.size(); ++i) {
+    if (!sources[i].start_read) continue;
+    PersonConfig p = scene.people[i];
+    p.path.resize(sources[i].steps.size());
+    checked.people.push_back(std::move(p));
+    index_in_file.push_back(i);
+  }
+  using Kind = SceneClearanceViolation::Kind;
+  std::set<std::pair<std::size_t, std::size_t>> clipped;  // (person in file, step) that ran into something
+  for (const SceneClearanceViolation& v : sceneClearanceViolations(*geometry, checked)) {
+    const Clearance& c = v.clearance;
+    const std::string overlap = fmt::format("{:.2f} m", -c.clearance_m);
+    if (v.kind == Kind::kRobotStart) {
+      if (!robot_start_ok) continue;
+      const YAML::Node robot = root["robot"];
+      const bool given = robot.IsDefined() && robot.IsMap() && robot["start"].IsDefined();
+      r.report(given ? robot["start"].Mark() : root.Mark(), "robot.start",
+               fmt::format("the robot's start {}{} runs into static geom '{}': the robot's footprint "
+                           "(radius {:.2f} m) overlaps it by {}",
+                           xy(v.from), given ? "" : " (the default)", c.geom_name, v.radius_m, overlap));
+      continue;
+    }
+    const std::size_t i = index_in_file[v.person];
+    const PersonSource& source = sources[i];
+    const std::string key = indexKey("people", i);
+    const std::string person = scene.people[i].id.empty() ? key : "person '" + scene.people[i].id + "'";
+    if (v.kind == Kind::kPersonStart) {
+      r.report(source.start, joinKey(key, "start"),
+               fmt::format("{} starts at {} in static geom '{}': its body (radius {:.2f} m) overlaps it by {}",
+                           person, xy(v.from), c.geom_name, v.radius_m, overlap));
+    } else {
+      const YAML::Node step = source.steps[v.step];
+      const std::string& waived = source.clips[v.step];
+      clipped.emplace(i, v.step);
+      if (!waived.empty() && waived == c.geom_name) continue;
+      if (!waived.empty()) {
+        r.report(step["clips"], joinKey(indexKey(joinKey(key, "path"), v.step), "clips"),
+                 fmt::format("{} step {} runs into static geom '{}' at {} first, not '{}'", person, v.step,
+                             c.geom_name, xy(c.point), waived));
+        continue;
+      }
+      r.report(step["to"], joinKey(indexKey(joinKey(key, "path"), v.step), "to"),
+               fmt::format("{} step {} (the walk from {} to {}) runs into static geom '{}' at {}: its body "
+                           "(radius {:.2f} m) overlaps it by up to {}",
+                           person, v.step, xy(v.from), xy(v.to), c.geom_name, xy(c.point), v.radius_m, overlap));
+    }
+  }
+  // A waiver that no longer waives anything goes, so none lingers after a path is mended.
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    if (!sources[i].start_read) continue;
+    for (std::size_t k = 0; k < sources[i].clips.size(); ++k)
+      if (!sources[i].clips[k].empty() && !clipped.count({i, k}))
+        r.report(sources[i].steps[k]["clips"], joinKey(indexKey(joinKey(indexKey("people", i), "path"), k), "clips"),
+                 "the walk keeps clear of static geometry; remove clips: '" + sources[i].clips[k] + "'");
+  }
+}
+
 ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   ScenarioSpec spec;
   spec.file = r.file();
@@ -602,8 +796,10 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   optionalKey(root, "seed", "", [&](auto& v, auto k) {
     if (auto s = r.unsignedInteger(v, k)) spec.scene.seed = *s;
   });
-  requiredKey(r, root, "duration", "",
-              [&](auto& v, auto k) { setIf(spec.duration_s, r.number(v, k, kPositive)); });
+  requiredKey(r, root, "duration", "", [&](auto& v, auto k) {
+    auto d = r.number(v, k, kPositive);
+    if (d && r.atMost(v, k, *d, kMaxDurationS, "s", "an hour of simulated time")) spec.duration_s = *d;
+  });
   optionalKey(root, "settle", "", [&](auto& v, auto k) {
     auto s = r.number(v, k, kNonNegative);
     if (!s) return;
@@ -621,9 +817,10 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   });
   optionalKey(root, "camera", "",
               [&](auto& v, auto k) { readCamera(r, v, k, spec.scene.camera); });
-  bool robot_max_speed = false, controller_max_speed = false;
-  optionalKey(root, "robot", "",
-              [&](auto& v, auto k) { readRobot(r, v, k, spec.scene.robot, robot_max_speed); });
+  bool robot_max_speed = false, controller_max_speed = false, robot_start_ok = true;
+  optionalKey(root, "robot", "", [&](auto& v, auto k) {
+    readRobot(r, v, k, spec.scene.robot, robot_max_speed, robot_start_ok);
+  });
   optionalKey(root, "tracker", "", [&](auto& v, auto k) { readTracker(r, v, k, spec.tracker); });
   optionalKey(root, "controller", "", [&](auto& v, auto k) {
     readController(r, v, k, spec.controller, controller_max_speed);
@@ -636,18 +833,36 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
     for (const auto& problem : spec.controller.validate())
       r.report(has ? c.Mark() : root.Mark(), "controller", problem);
   }
+  std::vector<PersonSource> sources;
   requiredKey(r, root, "people", "",
-              [&](auto& v, auto k) { readPeople(r, v, k, spec.scene.people); });
+              [&](auto& v, auto k) { readPeople(r, v, k, spec.scene.people, sources); });
   optionalKey(root, "events", "", [&](auto& v, auto k) {
     readEvents(r, v, k, spec.duration_s, spec.scene.light_events);
   });
   optionalKey(root, "expect", "", [&](auto& v, auto k) { readExpectations(r, v, k, spec.expect); });
   optionalKey(root, "generated", "", [&](auto& v, auto k) { readGenerated(r, v, k, spec.generated); });
   optionalKey(root, "sweep", "", [&](auto& v, auto k) { readSweep(r, v, k, spec.scene.people, spec.sweep); });
+  checkRunSize(r, root, spec);
+  // Sweeps move nobody (speed_scale changes speeds, not waypoints): the file as written is checked.
+  if (!spec.scene.world.empty()) checkClearance(r, root, spec.scene, robot_start_ok, sources);
   return spec;
 }
 
 }  // namespace
+
+static_assert(kMaxCameraRateHz == World::kPhysicsRateHz);
+
+std::int64_t cameraTickCount(double duration_s, double rate_hz) {
+  return static_cast<std::int64_t>(std::floor(duration_s * rate_hz + 1e-9)) + 1;
+}
+
+double stereoPairBytes(const CameraConfig& camera) {
+  return 2.0 * 3.0 * camera.width * camera.height;
+}
+
+std::int64_t datasetFrameCount(const ScenarioSpec& spec, int every) {
+  return (cameraTickCount(spec.duration_s, spec.scene.camera.rate_hz) - 1) / every + 1;
+}
 
 ScenarioError::ScenarioError(std::vector<std::string> problems)
     : std::runtime_error([&] {
@@ -692,6 +907,12 @@ ScenarioSpec loadScenarioAsWritten(const std::filesystem::path& file) {
   if (!in)
     throw ScenarioError({file.string() + ": cannot open scenario file (" +
                          (std::filesystem::exists(file) ? "not readable" : "no such file") + ")"});
+  // Before it is read into memory (a video or a log given by mistake).
+  std::error_code size_error;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, size_error);
+  if (!size_error && bytes > kMaxScenarioFileBytes)
+    throw ScenarioError({fmt::format("{}: {} bytes; a scenario file is at most {} MiB", file.string(), bytes,
+                                     kMaxScenarioFileBytes >> 20)});
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError({file.string() + ": cannot read scenario file"});
