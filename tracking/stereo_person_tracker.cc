@@ -353,7 +353,10 @@ struct StereoPersonTracker::Impl {
     }
     c.parts = appearance.describe(c.box);
     c.similarity = appearance.similarity(c.parts);
-    if (c.similarity < (lost || stale_bearing_only ? p.reacquire_similarity : p.min_similarity)) return;
+    // Unseen for a while, the target's gates have grown to hold other people and things: the
+    // candidate must look like the target as a re-acquisition must.
+    const bool strict = lost || stale_bearing_only || t_unseen > p.strict_after_unseen_s;
+    if (c.similarity < (strict ? p.reacquire_similarity : p.min_similarity)) return;
     c.likelihood = appearance.likelihood(c.box);
     if (lost) {
       // A person at this range stands on the floor at the box's bottom: when what lies below

@@ -100,7 +100,8 @@ struct StereoPersonTrackerParams {
   double below_feet_height_frac = 0.2;   // height below the box and is this share of it high
   double gate_chi2 = 13.8;         // Mahalanobis gate (99.9 % for 2 degrees of freedom)
   double min_similarity = 0.4;     // appearance NCC a tracked candidate needs
-  double reacquire_similarity = 0.75;  // ... and a candidate that re-acquires a lost target
+  double reacquire_similarity = 0.75;  // ... and a candidate that re-acquires a lost target, or
+  double strict_after_unseen_s = 0.3;  // one after the target was unseen longer than this
   double max_target_speed_mps = 2.0;   // re-acquisition: reach from the last seen position
   double reacquire_reach_slack_m = 0.5;  // ... plus this
   double restart_nearer_m = 0.1;   // coasting re-acquisition within other_person_memory_s of a
