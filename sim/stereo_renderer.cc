@@ -18,6 +18,21 @@ constexpr int kMaxSceneGeoms = 4000;
 constexpr int kRobotGeomGroup = 1;  // models/robot.xml: the robot's own body is hidden from its cameras
 }  // namespace
 
+bool camerasDrawGeomGroup(int group) {
+  static const mjvOption option = [] {
+    mjvOption o;
+    mjv_defaultOption(&o);
+    o.geomgroup[kRobotGeomGroup] = 0;
+    return o;
+  }();
+  return group >= 0 && group < mjNGROUP && option.geomgroup[group] != 0;
+}
+
+double cameraNearPlane_m(const mjModel* m) {
+  // In float, as the depth conversion has always taken it.
+  return m->vis.map.znear * static_cast<float>(m->stat.extent);
+}
+
 StereoRenderer::StereoRenderer(World& world, const CameraConfig& camera)
     : world_(world), width_(camera.width), height_(camera.height), noise_sigma_(camera.noise_sigma),
       rate_hz_(camera.rate_hz) {
@@ -52,7 +67,7 @@ StereoRenderer::StereoRenderer(World& world, const CameraConfig& camera)
   scene_.flags[mjRND_REFLECTION] = 0;
   scene_.flags[mjRND_SKYBOX] = 0;
   scene_.flags[mjRND_HAZE] = 0;
-  option_.geomgroup[kRobotGeomGroup] = 0;
+  for (int g = 0; g < mjNGROUP; ++g) option_.geomgroup[g] = camerasDrawGeomGroup(g);
   camera_.type = mjCAMERA_FIXED;
 
   rgb_.resize(3 * width_ * height_);
@@ -103,7 +118,7 @@ void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_
   const cv::Mat rgb(height_, width_, CV_8UC3, rgb_.data());
   const mjModel* m = world_.model();
   const float extent = static_cast<float>(m->stat.extent);
-  const float znear = m->vis.map.znear * extent;
+  const float znear = static_cast<float>(cameraNearPlane_m(m));
   const float zfar = m->vis.map.zfar * extent;
   for (int c = 0; c < 2; ++c) {
     cv::Mat& out = c == 0 ? left : right;

@@ -19,6 +19,13 @@ class World;
 // Value of "no return" in a depth image (the ray hit nothing closer than the far plane).
 inline constexpr float kNoDepth = 0.0f;
 
+// Whether the robot's cameras draw geoms of MuJoCo geom group `group`: MuJoCo's default groups
+// (mjv_defaultOption) less the robot's own body (group 1). False outside 0..mjNGROUP - 1.
+bool camerasDrawGeomGroup(int group);
+// The cameras' near clipping plane, metres along the optical axis: what mjr_render clips at,
+// vis.map.znear * stat.extent.
+double cameraNearPlane_m(const mjModel* m);
+
 class StereoRenderer {
  public:
   // Sizes MuJoCo's off-screen buffer to the camera and builds the GPU resources for `world`'s
