@@ -181,9 +181,37 @@ void instanceMaskFromDepth(const World& world, int which, const cv::Mat& depth, 
   ray_y.resize(depth.rows);
   for (int u = 0; u < depth.cols; ++u) ray_x[u] = static_cast<float>((u - k.cx) / k.fx);
   for (int v = 0; v < depth.rows; ++v) ray_y[v] = static_cast<float>((v - k.cy) / k.fy);
+  // People stand on the floor: a depth point where a sole meets it lies within the tolerance of
+  // both, and the floor's when it is nearer to it (as between two people), so a pixel showing the
+  // floor beside a foot stays background. Each pixel starts at its distance from the nearest
+  // floor plane.
+  struct PlaneInCamera {
+    Eigen::Vector3f n;
+    float offset;
+  };
+  thread_local std::vector<PlaneInCamera> floors;
+  floors.clear();
+  for (int gi = 0; gi < m->ngeom; ++gi) {
+    if (world.ownerOfGeom(gi) != GeomOwner::kFloor || m->geom_type[gi] != mjGEOM_PLANE) continue;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WG(d->geom_xmat + 9 * gi);
+    const Eigen::Vector3d n_C = X_CW.rotation() * R_WG.col(2);
+    const Eigen::Vector3d p_C = X_CW * Eigen::Vector3d(d->geom_xpos + 3 * gi);
+    floors.push_back({n_C.cast<float>(), static_cast<float>(n_C.dot(p_C))});
+  }
   thread_local cv::Mat best;
   best.create(depth.size(), CV_32F);
   best(all).setTo(std::numeric_limits<float>::infinity());
+  for (const PlaneInCamera& f : floors)
+    for (int v = all.y; v < all.br().y; ++v) {
+      const float* z = depth.ptr<float>(v) + all.x;
+      const float* rx = ray_x.data() + all.x;
+      float* b = best.ptr<float>(v) + all.x;
+      const float row = ray_y[v] * f.n.y() + f.n.z();
+      for (int i = 0; i < all.width; ++i) {
+        const float distance = absf(z[i] * (rx[i] * f.n.x() + row) - f.offset);
+        b[i] = z[i] > 0 ? minf(b[i], distance) : b[i];
+      }
+    }
 
   for (const GeomInCamera& g : geoms) {
     switch (g.type) {

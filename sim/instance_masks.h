@@ -19,7 +19,8 @@ inline constexpr unsigned short kBackgroundId = 0;
 // Instance mask of camera `which` (0 left, 1 right) from that camera's depth (CV_32F metres along
 // the optical axis, 0 = no return, as StereoRenderer::renderColour gives it) of the world as it is
 // now: CV_16U, person index + 1, kBackgroundId elsewhere. Where two people's surfaces meet
-// within the tolerance, the one the point lies closer to wins.
+// within the tolerance, the one the point lies closer to wins; so does the floor (the world's
+// geoms named "floor") where a foot stands on it.
 void instanceMaskFromDepth(const World& world, int which, const cv::Mat& depth, cv::Mat& mask);
 
 }  // namespace followsim
