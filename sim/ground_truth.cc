@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 
+#include "sim/amodal_box.h"
 #include "sim/world.h"
 
 namespace followsim {
@@ -68,6 +69,8 @@ std::vector<PersonTruth> labelPeople(const World& world, const cv::Mat& mask_lef
     t.pixels_left = left[i + 1].count;
     t.in_right = right[i + 1].count > 0;
     t.box_right = toRect(right[i + 1]);
+    t.amodal_left = amodalBox(world, i, 0);
+    t.amodal_right = amodalBox(world, i, 1);
 
     // Seen share of the skeleton: a point counts when its pixel shows this person (its own limbs
     // in front of it still count as seen).

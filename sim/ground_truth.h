@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct PersonTruth {
   bool in_right = false;
   cv::Rect2d box_right;
   int pixels_left = 0;                  // visible pixel count in the left image
+  // Amodal boxes (sim/amodal_box.h): the pixels the person would cover with nothing in front and
+  // no image border, in the visible boxes' convention; equal to them where nothing hides or cuts
+  // the person. nullopt when the person covers no pixel centre (behind the camera).
+  std::optional<cv::Rect2d> amodal_left, amodal_right;
   double visible_fraction = 0;          // 0..1: share of the body's skeleton points seen in the left image
 };
 

@@ -29,7 +29,8 @@ struct PersonLabel {
   bool truncated = false;
   int visible_pixels_left = 0;
   std::optional<cv::Rect2d> box_left, box_right;                // visible boxes, from the masks
-  std::optional<cv::Rect2d> amodal_box_left, amodal_box_right;  // full boxes, not clipped
+  // Full boxes: the pixels the person would cover unhidden, not clipped to the image.
+  std::optional<cv::Rect2d> amodal_box_left, amodal_box_right;
   Eigen::Vector3d pelvis_camera_m{0, 0, 0};
   double heading_camera_rad = 0;  // atan2(x, z) of the facing direction in the camera frame
   Eigen::Vector3d pelvis_world_m{0, 0, 0};

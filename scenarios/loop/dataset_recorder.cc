@@ -1,7 +1,5 @@
 #include "scenarios/loop/dataset_recorder.h"
 
-#include <mujoco/mujoco.h>
-
 #include <algorithm>
 #include <condition_variable>
 #include <deque>
@@ -12,7 +10,6 @@
 #include <thread>
 #include <cmath>
 #include <fmt/format.h>
-#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -35,80 +32,7 @@ namespace {
 
 constexpr const char* kImageFolders[] = {"left", "right", "depth", "disparity", "mask", "mask_right"};
 
-// Unit directions on a latitude-longitude grid: 12 longitudes x 5 inner latitudes + 2 poles.
-// The largest gap leaves a sampled sphere's outline at least cos(15 deg) = 97% of its radius.
-const std::vector<Eigen::Vector3d>& sphereDirections() {
-  static const std::vector<Eigen::Vector3d> dirs = [] {
-    std::vector<Eigen::Vector3d> d{{0, 0, 1}, {0, 0, -1}};
-    for (int lat = 1; lat <= 5; ++lat) {
-      const double theta = M_PI * lat / 6.0;
-      for (int lon = 0; lon < 12; ++lon) {
-        const double phi = 2 * M_PI * lon / 12.0;
-        d.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-      }
-    }
-    return d;
-  }();
-  return dirs;
-}
-
-// Points on a geom's surface in its own frame.
-void geomSurface(int type, const double* size, std::vector<Eigen::Vector3d>& out) {
-  const auto& dirs = sphereDirections();
-  switch (type) {
-    case mjGEOM_SPHERE:
-      for (const auto& u : dirs) out.push_back(size[0] * u);
-      break;
-    case mjGEOM_ELLIPSOID:
-      for (const auto& u : dirs) out.push_back(u.cwiseProduct(Eigen::Vector3d(size[0], size[1], size[2])));
-      break;
-    case mjGEOM_CAPSULE:
-      for (const auto& u : dirs) out.push_back(size[0] * u + Eigen::Vector3d(0, 0, u.z() >= 0 ? size[1] : -size[1]));
-      break;
-    case mjGEOM_CYLINDER:
-      for (int k = 0; k < 24; ++k) {
-        const double phi = 2 * M_PI * k / 24.0;
-        for (double z : {-size[1], size[1]})
-          out.emplace_back(size[0] * std::cos(phi), size[0] * std::sin(phi), z);
-      }
-      break;
-    default:  // boxes, and the bounding box of anything else
-      for (int k = 0; k < 8; ++k)
-        out.emplace_back(k & 1 ? size[0] : -size[0], k & 2 ? size[1] : -size[1], k & 4 ? size[2] : -size[2]);
-      break;
-  }
-}
-
 }  // namespace
-
-std::optional<cv::Rect2d> amodalBox(const World& world, int person, int which) {
-  const mjModel* m = world.model();
-  const mjData* d = world.data();
-  const Eigen::Isometry3d X_CW = world.cameraPose_W(which).inverse();
-  const CameraIntrinsics& k = world.calibration().intrinsics;
-  std::vector<Eigen::Vector3d> local;
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (world.personOfGeom(g) != person) continue;
-    local.clear();
-    geomSurface(m->geom_type[g], m->geom_size + 3 * g, local);
-    const Eigen::Map<const Eigen::Vector3d> p_WG(d->geom_xpos + 3 * g);
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WG(d->geom_xmat + 9 * g);
-    for (const auto& p_G : local) {
-      const Eigen::Vector3d p_C = X_CW * (p_WG + R_WG * p_G);
-      if (p_C.z() <= 0.05) continue;
-      const Eigen::Vector2d uv = k.project(p_C);
-      x0 = std::min(x0, uv.x());
-      x1 = std::max(x1, uv.x());
-      y0 = std::min(y0, uv.y());
-      y1 = std::max(y1, uv.y());
-    }
-  }
-  if (!(x1 >= x0)) return std::nullopt;
-  // project() gives pixel centres; a box in our convention spans whole pixels, so it starts half
-  // a pixel before the leftmost centre and ends half a pixel after the rightmost.
-  return cv::Rect2d(x0 + 0.5, y0 + 0.5, x1 - x0, y1 - y0);
-}
 
 // A bounded queue of frame jobs and the threads that run them. The first error a job throws is
 // kept and raised in the recorder's thread; jobs after it still run (they may succeed: a
@@ -289,8 +213,8 @@ FrameLabels frameLabels(const TickView& view, int frame) {
     q.visible_pixels_left = p.pixels_left;
     if (p.in_left) q.box_left = p.box_left;
     if (p.in_right) q.box_right = p.box_right;
-    q.amodal_box_left = amodalBox(view.world, static_cast<int>(i), 0);
-    q.amodal_box_right = amodalBox(view.world, static_cast<int>(i), 1);
+    q.amodal_box_left = p.amodal_left;
+    q.amodal_box_right = p.amodal_right;
     q.truncated = q.amodal_box_left && (*q.amodal_box_left & image).area() < q.amodal_box_left->area() - 1e-9;
     q.pelvis_camera_m = p.p_C_pelvis;
     const Eigen::Vector3d forward_C = R_CW * Eigen::Vector3d(std::cos(p.heading_rad), std::sin(p.heading_rad), 0);

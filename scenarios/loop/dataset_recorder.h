@@ -17,8 +17,9 @@
 //                                (see below)
 //   calibration.yaml             StereoCalibration (OpenCV FileStorage)
 //   camera_info_left.yaml, camera_info_right.yaml   ROS camera_info
-//   gt/gt.txt, seqinfo.ini       MOTChallenge ground truth (amodal boxes of every person whose
-//                                amodal box meets the image, with visibility = visible fraction)
+//   gt/gt.txt, seqinfo.ini       MOTChallenge ground truth (amodal left boxes, as in the labels,
+//                                of every person whose amodal box meets the image, with
+//                                visibility = visible fraction)
 //   groundtruth_rect.txt         OTB: the target's visible left box, 0,0,0,0 when the target's
 //                                visible fraction is below kVisibleFraction (scenarios/metrics.h,
 //                                as the closed-loop metrics score it); absent.txt: 1 on those lines
@@ -28,13 +29,23 @@
 //                                and for a sweep's variant its parameters ("sweep", sweep.h)
 //
 // Per person in labels/N.json: id, mask_id, target, visible_fraction, occluded, truncated,
-// box_left / box_right (visible boxes from the masks, [x, y, w, h], null when not seen),
-// amodal_box_left / amodal_box_right (full boxes: the projection of points on the surfaces of the
-// person's geoms, not clipped to the image, null when the person is behind the camera),
-// pelvis_camera_m, heading_camera_rad (the facing direction in the camera frame, atan2(x, z):
-// 0 = facing away from the camera, +pi/2 = facing right), pelvis_world_m, heading_world_rad.
+// box_left / box_right, amodal_box_left / amodal_box_right, pelvis_camera_m, heading_camera_rad
+// (the facing direction in the camera frame, atan2(x, z): 0 = facing away from the camera,
+// +pi/2 = facing right), pelvis_world_m, heading_world_rad. Boxes are [x, y, w, h] in pixels,
+// pixel (u, v) spanning [u, u + 1) x [v, v + 1), so all four are whole numbers:
+//   box_*         visible box: the bounding box of the person's pixels in that image's instance
+//                 mask (what shows, after occlusion and the image border); null when none shows.
+//   amodal_box_*  full box: the bounding box of the pixels the person's rendering would cover
+//                 with nothing in front of it and no image border (sim/amodal_box.h: the drawn
+//                 geoms as MuJoCo tessellates them, clipped by the near plane, rasterized at
+//                 pixel centres); not clipped to the image; null when the person covers no pixel
+//                 centre (behind the camera). It holds the visible box, and is the same box where
+//                 nothing hides or cuts the person (tests/scenarios/loop/labels_agree_test.cc).
+// visible_fraction: the share of ~45 points on the centre lines of the body's parts whose left
+// pixel shows the person (a point outside the image or hidden is not seen); not a pixel ratio.
 // occluded: visible_fraction < kOccludedBelow (hidden in part by anything: another person, an
-// obstacle or the image border); truncated: the amodal left box crosses the image border.
+// obstacle or the image border); truncated: the amodal left box reaches past the image border
+// (some of the pixels the person would cover lie outside the left image).
 //
 // Every file is written atomically (scenarios/results/output_files.h); the labels file is
 // scenarios/datasets/labels_file.h's. With resume, a frame whose files all exist
@@ -80,11 +91,6 @@ struct DatasetOptions {
   // null for a scenario file without sweep:.
   nlohmann::json sweep;
 };
-
-// Full (amodal) box of person `person` in camera `which` (0 left, 1 right): the bounding box of
-// points sampled on the surfaces of the person's geoms as posed now. nullopt when no point lies
-// in front of the camera.
-std::optional<cv::Rect2d> amodalBox(const World& world, int person, int which);
 
 // The labels of the tick `view` shows, as frame number `frame` of a sequence (the dataset's
 // labels/N.json; a snapshot's labels.json).

@@ -268,11 +268,11 @@ TEST_F(Dataset, AmodalBoxHoldsTheVisibleBox) {
       ASSERT_TRUE(p["amodal_box_left"].is_array());
       const auto& v = p["box_left"];
       const auto& a = p["amodal_box_left"];
-      const double tol = 2.0;  // the rendered meshes are tessellated, the sampled surfaces not
-      EXPECT_GE(v[0].get<double>(), a[0].get<double>() - tol) << f;
-      EXPECT_GE(v[1].get<double>(), a[1].get<double>() - tol) << f;
-      EXPECT_LE(v[0].get<double>() + v[2].get<double>(), a[0].get<double>() + a[2].get<double>() + tol) << f;
-      EXPECT_LE(v[1].get<double>() + v[3].get<double>(), a[1].get<double>() + a[3].get<double>() + tol) << f;
+      // Both count the same pixels (whole numbers): the visible ones lie among the amodal ones.
+      EXPECT_GE(v[0].get<double>(), a[0].get<double>()) << f;
+      EXPECT_GE(v[1].get<double>(), a[1].get<double>()) << f;
+      EXPECT_LE(v[0].get<double>() + v[2].get<double>(), a[0].get<double>() + a[2].get<double>()) << f;
+      EXPECT_LE(v[1].get<double>() + v[3].get<double>(), a[1].get<double>() + a[3].get<double>()) << f;
       if (p["visible_fraction"].get<double>() > 0.99 && !p["truncated"].get<bool>()) {
         // Unoccluded and inside the image: the two boxes agree closely.
         EXPECT_NEAR(v[2].get<double>(), a[2].get<double>(), 0.1 * a[2].get<double>() + 2) << f;
