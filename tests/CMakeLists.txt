@@ -47,7 +47,7 @@ if(FOLLOWSIM_BUILD_SIM)
   followsim_module_tests(scenarios/spec QUICK "ScenarioSpec.*:ScenarioFiles.*:Sweep.*:RunList.*:*Generator*" LIBS followsim::spec)
   followsim_module_tests(scenarios/loop
     QUICK "Metrics.*"
-    SCENARIO "Repository/EveryScenario.*:Scenarios.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*"
+    SCENARIO "Repository/EveryScenario.*:Scenarios.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*:ChallengeLabels.*"
     LIBS followsim::loop)
   followsim_module_tests(tools/regress QUICK "*" LIBS followsim::regress)
   followsim_module_tests(tools

@@ -241,7 +241,7 @@ RunResult Runner::run() {
     rec.nearest_person_m = std::numeric_limits<double>::infinity();
     for (const auto& p : rec.people)
       rec.nearest_person_m = std::min(rec.nearest_person_m, (p.p_W_pelvis.head<2>() - robot_xy).norm());
-    const TickView view{rec, frame, depth, mask_left, mask_right, world};
+    const TickView view{rec, frame, depth, depth_right, mask_left, mask_right, world};
     for (auto* o : observers_) o->onFrame(view);
 
     t0 = Clock::now();

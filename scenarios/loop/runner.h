@@ -34,6 +34,7 @@ struct TickView {
   const TickRecord& record;
   const StereoFrame& frame;    // rendered this tick (the tracker may be given an older one)
   const cv::Mat& depth_left;   // CV_32F metres, 0 = no return
+  const cv::Mat& depth_right;  // likewise; empty unless an observer wants the right mask
   const cv::Mat& mask_left;    // CV_16U person index + 1, 0 = background
   const cv::Mat& mask_right;   // empty unless an observer wants it
   const World& world;
