@@ -13,7 +13,9 @@
 // therefore the visible box of the instance mask (sim/ground_truth.h), pixel for pixel; elsewhere
 // it holds every pixel the person shows. (The true surfaces reach up to r (1 - cos(pi /
 // numslices)) beyond the polyhedra: 1.5 px at each side of the torso at 1.5 m with the worlds'
-// 14 slices, so their closed-form outlines would not agree with the masks.)
+// 14 slices, so their closed-form outlines would not agree with the masks.) It samples pixel
+// centres, as a render without multisampling does (camera antialias 0, the default); it is not
+// checked against multisampled renders.
 
 #include <opencv2/core/types.hpp>
 #include <optional>
