@@ -56,7 +56,6 @@ struct StereoPersonTracker::Impl {
     double score = -std::numeric_limits<double>::infinity();
     cv::Vec2d support{0, -1};  // columns spanned by patches at the person's range (empty: lo > hi)
     bool bearing_only = false;
-    bool claimed = false;  // passed the target's gates, but another person's track explains it better
   };
 
   Impl(const TrackerContext& c, const StereoPersonTrackerParams& params)
@@ -317,13 +316,14 @@ struct StereoPersonTracker::Impl {
     if (!r.valid) {
       // Too little texture for a range (smooth clothes close up): a bearing-only measurement at
       // the predicted range, only while the track is fresh and when nothing nearer stands in
-      // the box (an occluder).
-      // Close up, where smooth clothes fill the patches, the range may stay unmeasurable for
-      // long: there a bearing-only candidate counts as long as it looks clearly like the target
-      // and nothing nearer stands in it at all.
+      // the box (an occluder). Close up, where smooth clothes fill every patch, the range may
+      // stay unmeasurable for long: there it counts for as long as it looks clearly like the
+      // target, nothing nearer stands in it at all and the image's side does not cut it (a
+      // target leaving the view must not be held there).
       const int occluders = std::max(1, static_cast<int>(p.max_occluder_frac * r.samples));
       const bool fresh = frame.stamp_s - last_range_s <= p.bearing_only_after_s;
-      const bool close_up = z_pred <= p.close_up_range_m && r.closer == 0;
+      const bool inside = c.box.x >= 0 && c.box.br().x <= frame.left.cols;
+      const bool close_up = z_pred <= p.close_up_range_m && r.closer == 0 && inside;
       if (lost || !(fresh || close_up) || r.closer > occluders) return;
       stale_bearing_only = !fresh;
       bearing_only = true;
@@ -376,10 +376,8 @@ struct StereoPersonTracker::Impl {
   // (nearer its prediction than the target's): that person, whatever its clothes.
   void rejectIfClaimed(Candidate& c) const {
     if (c.score == -std::numeric_limits<double>::infinity() || others.tracks().empty()) return;
-    if (others.claims({c.p_O, c.R_O}, kalman.mahalanobis2(c.p_O, c.R_O))) {
+    if (others.claims({c.p_O, c.R_O}, kalman.mahalanobis2(c.p_O, c.R_O)))
       c.score = -std::numeric_limits<double>::infinity();
-      c.claimed = true;
-    }
   }
 
   // This frame's detections of people other than the target, for their tracks: every candidate
