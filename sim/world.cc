@@ -248,7 +248,7 @@ World::World(const SceneConfig& config) : config_(config) {
   q[6] = std::sin(0.5 * yaw);
 
   classifyGeoms(m, render_robot_body, &geom_owner_, &geom_person_);
-  classifyGeoms(pm, robot_body_, &physics_geom_owner_, nullptr);
+  classifyGeoms(pm, robot_body_, &physics_geom_owner_, &physics_geom_person_);
 
   // People.
   for (size_t i = 0; i < config.people.size(); ++i) {
@@ -271,6 +271,7 @@ World::World(const SceneConfig& config) : config_(config) {
   }
   states_.resize(people_.size());
   poses_.resize(people_.size());
+  touched_person_.assign(people_.size(), 0);
 
   // Lights, as authored (and as the look sets them), so events can scale them.
   applySurfaceLook(m, config.look);
@@ -325,14 +326,22 @@ void World::syncRenderScene() {
   throwIfMujocoFailed(fmt::format("posing the scene at t = {:.3f} s", d->time));
 }
 
-int World::countRobotContacts() const {
+int World::countRobotContacts() {
   int n = 0;
   for (int c = 0; c < physics_data_->ncon; ++c) {
-    const GeomOwner a = physics_geom_owner_[physics_data_->contact[c].geom1];
-    const GeomOwner b = physics_geom_owner_[physics_data_->contact[c].geom2];
+    const int g1 = physics_data_->contact[c].geom1, g2 = physics_data_->contact[c].geom2;
+    const GeomOwner a = physics_geom_owner_[g1];
+    const GeomOwner b = physics_geom_owner_[g2];
     const bool robot = a == GeomOwner::kRobot || b == GeomOwner::kRobot;
     const auto other = a == GeomOwner::kRobot ? b : a;
-    if (robot && (other == GeomOwner::kPerson || other == GeomOwner::kObstacle)) ++n;
+    if (!robot || (other != GeomOwner::kPerson && other != GeomOwner::kObstacle)) continue;
+    ++n;
+    if (other == GeomOwner::kObstacle) {
+      last_contacts_.obstacle = true;
+    } else if (const int person = physics_geom_person_[a == GeomOwner::kRobot ? g2 : g1];
+               person >= 0 && static_cast<std::size_t>(person) < touched_person_.size()) {
+      touched_person_[static_cast<std::size_t>(person)] = 1;
+    }
   }
   return n;
 }
@@ -357,6 +366,9 @@ int World::advanceTo(double t_s) {
   mjData* pd = physics_data_.get();
   const double dt = pm->opt.timestep;
   int worst = 0;
+  last_contacts_.people.clear();
+  last_contacts_.obstacle = false;
+  std::fill(touched_person_.begin(), touched_person_.end(), 0);
   // Half a step of slack so that t_s = k / rate lands on the step nearest to it.
   while (pd->time + 0.5 * dt < t_s) {
     mj_step(pm, pd);
@@ -365,6 +377,8 @@ int World::advanceTo(double t_s) {
     integrateOdometry(dt);
     worst = std::max(worst, countRobotContacts());
   }
+  for (std::size_t i = 0; i < touched_person_.size(); ++i)
+    if (touched_person_[i]) last_contacts_.people.push_back(static_cast<int>(i));
   syncRenderScene();
   return worst;
 }

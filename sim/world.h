@@ -57,8 +57,16 @@ class World {
   // Advances physics to time t_s (whole 2 ms steps), moving the people's proxies each step and
   // driving the wheels towards the last command, then poses the render scene (robot and every
   // body part) at the new state. Returns the largest number of robot contacts with people or
-  // obstacles seen in any of those steps.
+  // obstacles seen in any of those steps; lastContacts() says whom and what they touched.
   int advanceTo(double t_s);
+  // What the robot touched in any physics step of the last advanceTo: people by index (ascending)
+  // and whether static geometry (walls, pillars, furniture; never the floor). Both empty exactly
+  // when advanceTo returned 0.
+  struct RobotContacts {
+    std::vector<int> people;
+    bool obstacle = false;
+  };
+  const RobotContacts& lastContacts() const { return last_contacts_; }
   double time() const { return physics_data_->time; }
 
   // Body-frame velocity command; converted to wheel speeds, limited to the wheel motors' range.
@@ -102,7 +110,8 @@ class World {
  private:
   void poseProxies();
   void syncRenderScene();
-  int countRobotContacts() const;
+  // Robot contacts with people or obstacles now; marks whom in touched_person_ / last_contacts_.
+  int countRobotContacts();
   void integrateOdometry(double dt_s);
 
   SceneConfig config_;
@@ -120,6 +129,9 @@ class World {
   std::vector<int> geom_person_;                // render model
   std::vector<GeomOwner> geom_owner_;           // render model
   std::vector<GeomOwner> physics_geom_owner_;
+  std::vector<int> physics_geom_person_;        // physics model: person index of a proxy geom, or -1
+  std::vector<char> touched_person_;            // per person: touched since advanceTo began
+  RobotContacts last_contacts_;
   int camera_ids_[2] = {-1, -1};
   Eigen::Vector3d left_camera_R_{0, 0, 0};
   int robot_body_ = -1;

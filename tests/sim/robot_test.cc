@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "sim/world.h"
 
@@ -117,6 +118,48 @@ TEST(World, PeopleTouchTheRobotAndContactsAreCounted) {
   int contacts = 0;
   for (double t = 0.1; t <= 5.0; t += 0.1) contacts = std::max(contacts, world.advanceTo(t));
   EXPECT_GT(contacts, 0);
+}
+
+TEST(World, ContactsSayWhichPersonTheRobotTouched) {
+  SceneConfig c = emptyHall();
+  PersonConfig far;
+  far.id = "far";
+  far.start = {0.0, 4.0};
+  c.people.push_back(far);
+  PersonConfig walker;
+  walker.id = "walker";
+  walker.start = {3.0, 0.0};
+  walker.path.push_back(WalkTo{{-2.0, 0.0}, 1.0});  // straight through the robot
+  c.people.push_back(walker);
+  World world(c);
+  int touching_ticks = 0;
+  for (double t = 0.1; t <= 5.0; t += 0.1) {
+    const int contacts = world.advanceTo(t);
+    const World::RobotContacts& touched = world.lastContacts();
+    EXPECT_FALSE(touched.obstacle) << "t = " << t;
+    if (contacts == 0) {
+      EXPECT_TRUE(touched.people.empty()) << "t = " << t;
+      continue;
+    }
+    ++touching_ticks;
+    EXPECT_EQ(touched.people, std::vector<int>{1}) << "t = " << t;
+  }
+  EXPECT_GT(touching_ticks, 0);
+}
+
+TEST(World, ContactsSayWhenTheRobotTouchedStaticGeometry) {
+  SceneConfig c = emptyHall();
+  c.robot.start = {4.0, 6.0, 0.0};  // facing pillar_nw (radius 0.3 m at (5, 6)), 0.4 m short of it
+  World world(c);
+  world.setCommand(0.5, 0);
+  bool touched_pillar = false;
+  for (double t = 0.1; t <= 3.0; t += 0.1) {
+    const int contacts = world.advanceTo(t);
+    EXPECT_EQ(world.lastContacts().obstacle, contacts > 0) << "t = " << t;
+    EXPECT_TRUE(world.lastContacts().people.empty());
+    touched_pillar = touched_pillar || contacts > 0;
+  }
+  EXPECT_TRUE(touched_pillar);
 }
 
 }  // namespace
