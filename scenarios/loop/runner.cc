@@ -175,6 +175,8 @@ RunResult Runner::run() {
 
     auto t0 = Clock::now();
     rec.contacts = world.advanceTo(t);
+    rec.contact_people = world.lastContacts().people;
+    rec.contact_static = world.lastContacts().obstacle;
     while (next_event < events.size() && events[next_event].at_s <= t + 1e-9)
       world.setLightIntensity(events[next_event++].intensity);
     times.physics_ms.push_back(msSince(t0));

@@ -33,6 +33,11 @@ struct TickRecord {
   double target_distance_m = 0;         // planar, robot base to target pelvis
   double nearest_person_m = 0;          // planar, robot base to any pelvis
   int contacts = 0;                     // robot contacts with people or walls at this tick
+  // Whom and what the robot touched at this tick (in any physics step since the last tick): indices
+  // into people, ascending, and whether static geometry (walls, pillars, furniture; not the floor).
+  // One of them is set exactly when contacts > 0. Not written to timeline.csv.
+  std::vector<int> contact_people;
+  bool contact_static = false;
 };
 
 }  // namespace followsim
