@@ -46,7 +46,7 @@ if(FOLLOWSIM_BUILD_SIM)
   followsim_module_tests(sim QUICK "PersonScript.*:*StaticGeometry*" LIBS followsim::sim)
   followsim_module_tests(scenarios/spec QUICK "ScenarioSpec.*:ScenarioClearance.*:ScenarioBounds.*:ScenarioFiles.*:Sweep.*:RunList.*:*Generator*" LIBS followsim::spec)
   followsim_module_tests(scenarios/loop
-    QUICK "Metrics.*:RenderBounds.*"
+    QUICK "Metrics.*:SafetyMetrics.*:RenderBounds.*"
     SCENARIO "Repository/EveryScenario.*:Scenarios.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*"
     LIBS followsim::loop)
   followsim_module_tests(tools/regress QUICK "*" LIBS followsim::regress)

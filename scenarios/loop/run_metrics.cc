@@ -261,19 +261,99 @@ TrackingMetrics tracking(const std::vector<TickRecord>& ticks, const std::vector
   return m;
 }
 
-SafetyMetrics safety(const std::vector<TickRecord>& ticks) {
+// Planar position of the robot base, world frame.
+Eigen::Vector2d robotXy(const TickRecord& tick) { return tick.robot_W.head<2>(); }
+
+// Planar distance, centre to centre, from the robot base to the nearest bystander (anyone but
+// the target); +inf without bystanders.
+double nearestBystanderM(const TickRecord& tick) {
+  double nearest = kInf;
+  for (std::size_t j = 0; j < tick.people.size(); ++j)
+    if (static_cast<int>(j) != tick.target)
+      nearest = std::min(nearest, (tick.people[j].p_W_pelvis.head<2>() - robotXy(tick)).norm());
+  return nearest;
+}
+
+// Who moved into whom at the first tick `i` of a contact episode, as metrics.h defines it.
+Collision classifyCollision(const std::vector<TickRecord>& ticks, std::size_t i) {
+  const TickRecord& now = ticks[i];
+  Collision c;
+  c.start_s = now.t_s;
+  c.static_geometry = now.contact_static;
+  std::vector<std::size_t> touched;
+  for (int j : now.contact_people)
+    if (j >= 0 && static_cast<std::size_t>(j) < now.people.size()) {
+      touched.push_back(static_cast<std::size_t>(j));
+      c.people.push_back(now.people[touched.back()].id);
+    }
+  if (now.contact_static || touched.empty()) return c;  // robot-caused
+  const TickRecord* before = i > 0 ? &ticks[i - 1] : nullptr;
+  const double dt = before != nullptr ? now.t_s - before->t_s : 0;
+  for (std::size_t k = 0; k < touched.size(); ++k) {
+    const std::size_t j = touched[k];
+    double robot = 0, person = 0;  // approach speeds, m/s
+    if (before != nullptr && dt > 0 && j < before->people.size()) {
+      const Eigen::Vector2d r0 = robotXy(*before), r1 = robotXy(now);
+      const Eigen::Vector2d p0 = before->people[j].p_W_pelvis.head<2>();
+      const Eigen::Vector2d p1 = now.people[j].p_W_pelvis.head<2>();
+      if (const double gap = (p0 - r0).norm(); gap > 0) {
+        const Eigen::Vector2d u = (p0 - r0) / gap;
+        robot = (r1 - r0).dot(u) / dt;
+        person = (p0 - p1).dot(u) / dt;
+      }
+    }
+    const bool robot_moved_in = robot >= person;
+    if (k == 0 || robot_moved_in) {
+      c.robot_approach_mps = robot;
+      c.person_approach_mps = person;
+    }
+    if (robot_moved_in) return c;
+  }
+  c.robot_caused = false;
+  return c;
+}
+
+SafetyMetrics safety(const std::vector<TickRecord>& ticks, const std::vector<double>& dt) {
   SafetyMetrics m;
   bool in_contact = false;
-  double min = kInf;
-  for (const auto& tick : ticks) {
+  double min = kInf, min_bystander = kInf;
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const TickRecord& tick = ticks[i];
     const bool contact = tick.contacts > 0;
     if (contact) ++m.contact_ticks;
-    if (contact && !in_contact) ++m.collisions;
+    if (contact && !in_contact) {
+      ++m.collisions;
+      m.collision_events.push_back(classifyCollision(ticks, i));
+      ++(m.collision_events.back().robot_caused ? m.robot_caused_collisions
+                                                : m.person_caused_collisions);
+    }
+    if (contact) {
+      ++m.collision_events.back().ticks;
+      m.collision_events.back().duration_s += dt[i];
+    }
     in_contact = contact;
     if (!tick.people.empty()) min = std::min(min, tick.nearest_person_m);
+    const double bystander = nearestBystanderM(tick);
+    min_bystander = std::min(min_bystander, bystander);
+    if (bystander < kIntimateSpaceM) m.intimate_space_s += dt[i];
+    if (bystander < kPersonalSpaceM) m.personal_space_s += dt[i];
   }
   if (std::isfinite(min)) m.min_person_distance_m = min;
+  if (std::isfinite(min_bystander)) m.min_bystander_distance_m = min_bystander;
   return m;
+}
+
+// The path lengths and their ratio (FollowingMetrics), over every tick.
+void pathLengths(const std::vector<TickRecord>& ticks, FollowingMetrics& m) {
+  for (std::size_t i = 1; i < ticks.size(); ++i) {
+    m.robot_path_length_m += (robotXy(ticks[i]) - robotXy(ticks[i - 1])).norm();
+    const PersonTruth* now = targetOf(ticks[i]);
+    const PersonTruth* before = targetOf(ticks[i - 1]);
+    if (now != nullptr && before != nullptr)
+      m.target_path_length_m += (now->p_W_pelvis.head<2>() - before->p_W_pelvis.head<2>()).norm();
+  }
+  if (m.target_path_length_m >= kPathRatioMinTargetM)
+    m.path_length_ratio = m.robot_path_length_m / m.target_path_length_m;
 }
 
 }  // namespace
@@ -284,8 +364,9 @@ Metrics computeMetrics(const std::vector<TickRecord>& ticks, const ScenarioSpec&
   const std::vector<double> dt = tickDurations(ticks, spec.scene.camera.rate_hz);
   for (double d : dt) m.duration_s += d;
   m.following = following(ticks, spec);
+  pathLengths(ticks, m.following);
   m.tracking = tracking(ticks, dt);
-  m.safety = safety(ticks);
+  m.safety = safety(ticks, dt);
   const FollowingMetrics& f = m.following;
   const double goal = spec.controller.follow_distance_m;
   m.following.followed_to_end = f.ticks > 0 && m.tracking.id_switches == 0 &&
@@ -324,6 +405,9 @@ std::vector<ExpectationResult> evaluate(const Metrics& m, const Expectations& ex
         true, no_settled);
   check("following.min_distance_min", fe.min_distance_min, f.min_distance_m, false, no_settled);
   check("following.within_band_min", fe.within_band_min, f.within_band_frac, false, no_settled);
+  check("following.path_length_ratio_max", fe.path_length_ratio_max, f.path_length_ratio, true,
+        fmt::format("the target walked {:.2f} m, less than the {} m the ratio needs",
+                    f.target_path_length_m, kPathRatioMinTargetM));
 
   const auto& te = expect.tracking;
   check("tracking.precision_20px_min", te.precision_20px_min, t.precision_20px, false, no_visible);
@@ -348,6 +432,17 @@ std::vector<ExpectationResult> evaluate(const Metrics& m, const Expectations& ex
         no_ticks);
   check("safety.min_person_distance_min", se.min_person_distance_min,
         m.safety.min_person_distance_m, false, "no people in the run");
+  auto ifTicks = [&](double v) { return m.ticks > 0 ? v : NAN; };
+  check("safety.robot_caused_collisions_max", se.robot_caused_collisions_max,
+        ifTicks(m.safety.robot_caused_collisions), true, no_ticks);
+  check("safety.person_caused_collisions_max", se.person_caused_collisions_max,
+        ifTicks(m.safety.person_caused_collisions), true, no_ticks);
+  check("safety.intimate_space_s_max", se.intimate_space_s_max, ifTicks(m.safety.intimate_space_s),
+        true, no_ticks);
+  check("safety.personal_space_s_max", se.personal_space_s_max, ifTicks(m.safety.personal_space_s),
+        true, no_ticks);
+  check("safety.min_bystander_distance_min", se.min_bystander_distance_min,
+        m.safety.min_bystander_distance_m, false, "no bystanders (people other than the target)");
   return out;
 }
 

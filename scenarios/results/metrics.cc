@@ -81,6 +81,14 @@ nlohmann::json toJson(const Metrics& metrics) {
   for (const auto& e : t.id_switch_events)
     switches.push_back({{"start_s", num(e.start_s)}, {"duration_s", num(e.duration_s)},
                         {"person", e.person}});
+  json collisions = json::array();
+  for (const auto& c : s.collision_events)
+    collisions.push_back({{"start_s", num(c.start_s)}, {"ticks", c.ticks},
+                          {"duration_s", num(c.duration_s)},
+                          {"cause", c.robot_caused ? "robot" : "person"}, {"people", c.people},
+                          {"static_geometry", c.static_geometry},
+                          {"robot_approach_mps", num(c.robot_approach_mps)},
+                          {"person_approach_mps", num(c.person_approach_mps)}});
   std::vector<double> px, overlap;
   if (!t.precision_curve.empty())
     for (int d = 0; d <= kPrecisionMaxPx; ++d) px.push_back(d);
@@ -98,7 +106,10 @@ nlohmann::json toJson(const Metrics& metrics) {
         {"min_distance_m", num(f.min_distance_m)},
         {"within_band_frac", num(f.within_band_frac)},
         {"final_distance_m", num(f.final_distance_m)},
-        {"followed_to_end", f.followed_to_end}}},
+        {"followed_to_end", f.followed_to_end},
+        {"robot_path_length_m", num(f.robot_path_length_m)},
+        {"target_path_length_m", num(f.target_path_length_m)},
+        {"path_length_ratio", num(f.path_length_ratio)}}},
       {"tracking",
        {{"evaluated_ticks", t.evaluated_ticks},
         {"visible_ticks", t.visible_ticks},
@@ -122,7 +133,13 @@ nlohmann::json toJson(const Metrics& metrics) {
       {"safety",
        {{"collisions", s.collisions},
         {"contact_ticks", s.contact_ticks},
-        {"min_person_distance_m", num(s.min_person_distance_m)}}},
+        {"min_person_distance_m", num(s.min_person_distance_m)},
+        {"robot_caused_collisions", s.robot_caused_collisions},
+        {"person_caused_collisions", s.person_caused_collisions},
+        {"collision_events", collisions},
+        {"intimate_space_s", num(s.intimate_space_s)},
+        {"personal_space_s", num(s.personal_space_s)},
+        {"min_bystander_distance_m", num(s.min_bystander_distance_m)}}},
   };
 }
 

@@ -36,11 +36,48 @@
 // - OTB scores over visible ticks: precision(d) = share with centre error <= d pixels; success(o)
 //   = share with IoU > o (the OTB convention, so a perfect tracker's AUC is 20/21, not 1); a tick
 //   without a seen estimate has infinite centre error and IoU 0.
-// - collisions: contact episodes, i.e. runs of ticks with contacts > 0.
+// - collisions: contact episodes, i.e. runs of ticks with contacts > 0 (the robot against people
+//   or static geometry: walls, pillars, furniture; never the floor).
+// - who caused a collision (safety.robot_caused_collisions + safety.person_caused_collisions =
+//   safety.collisions): decided once, at the episode's first tick i, from what the robot touched
+//   there (TickRecord::contact_people, contact_static). Static geometry does not move, so an
+//   episode that touches it at tick i is robot-caused. Otherwise, for each person j touched at
+//   tick i, with robot base r and person pelvis p as planar world positions at ticks i-1 and i,
+//   dt = t_i - t_(i-1) and u the unit vector from r(i-1) to p(i-1) (centre to centre, before the
+//   contact): the robot's approach speed is (r(i) - r(i-1)).u / dt and the person's approach
+//   speed (p(i-1) - p(i)).u / dt, i.e. each one's velocity component towards the other, averaged
+//   over the tick in which they touched (not the speed after the touch, when the bodies already
+//   push each other). The robot moved into j when its approach speed is at least j's (a tie is
+//   the robot's). The episode is robot-caused when the robot moved into any person touched at
+//   tick i, person-caused when every one of them moved into the robot faster than it moved
+//   towards them. A contact that joins an episode already under way is not judged again. At the
+//   run's first tick (no tick before it), and when contacts > 0 names nobody and nothing, both
+//   speeds are 0 and the episode is the robot's. Each episode is listed in
+//   safety.collision_events (start, duration, cause, whom it touched at its first tick, the two
+//   approach speeds of the person that decided it).
+// - bystanders: every person but the target (every person when the scenario has none).
+//   Distances to them are planar, centre to centre, robot base origin to pelvis, as
+//   following.min_distance_m and safety.min_person_distance_m are (not between body surfaces:
+//   the robot's footprint reaches 0.2 m to its sides and 0.29 m ahead, and a person's body some
+//   0.25 m from the pelvis, so the bodies touch at about 0.45-0.55 m between centres).
+// - intimate and personal space (safety.intimate_space_s, safety.personal_space_s): the summed
+//   durations of the ticks at which the nearest bystander is nearer than kIntimateSpaceM
+//   (personal: kPersonalSpaceM) to the robot; every tick of the run counts. Personal space
+//   includes intimate space (a tick nearer than 0.45 m counts in both). 0 without bystanders.
+// - safety.min_bystander_distance_m: the smallest distance to any bystander over every tick of
+//   the run; NaN without bystanders.
+// - path lengths (following.robot_path_length_m, target_path_length_m): the summed planar
+//   distances between consecutive ticks' positions over the whole run (settling included): the
+//   robot base's (TickRecord::robot_W) and the target's pelvis (PersonTruth::p_W_pelvis), each
+//   sampled at the camera ticks (chords of the walked curve). following.path_length_ratio =
+//   robot / target: about 1 for a robot that walks the target's route; NaN when the target
+//   walked less than kPathRatioMinTargetM (a ratio over a target that hardly moved says nothing)
+//   or there is no target.
 // - followed to the end (following.followed_to_end), per run, after EVT-Bench's success (an
 //   episode succeeds when the agent ends within 1-3 m of its target, facing it, without having
 //   collided; its tracking rate is the share of steps it tracked): no identity switch, no
-//   collision (robot against people or walls; contacts are not split by cause), the following
+//   collision (robot against people or walls, whoever caused it: DESIGN.md asks only for no
+//   robot-caused one; the stricter rule is kept so the figure means what it meant), the following
 //   distance within ±kBandM of follow_distance on at least kFollowedInBandFrac of the ticks after
 //   settling, and at the last tick within kFollowedEndToleranceM of follow_distance (EVT-Bench's
 //   1-3 m around 2 m). False when there are no ticks after settling.
@@ -70,6 +107,9 @@ inline constexpr int kBoxIdSwitchMinTicks = 3;     // shortest box identity swit
 inline constexpr double kBandM = 0.5;              // ± band around follow_distance, metres
 inline constexpr double kFollowedInBandFrac = 0.8;  // followed to the end: share of settled ticks in the band
 inline constexpr double kFollowedEndToleranceM = 1.0;  // followed to the end: |last distance - goal|, m
+inline constexpr double kIntimateSpaceM = 0.45;    // Hall's intimate space, centre to centre, m
+inline constexpr double kPersonalSpaceM = 1.2;     // Hall's personal space, centre to centre, m
+inline constexpr double kPathRatioMinTargetM = 0.5;  // path_length_ratio needs the target to walk this, m
 inline constexpr int kPrecisionMaxPx = 50;         // precision curve at 0, 1, ..., 50 px
 inline constexpr int kSuccessSteps = 20;           // success curve at IoU 0, 1/20, ..., 1
 
@@ -88,6 +128,10 @@ struct FollowingMetrics {
   double within_band_frac = NAN;     // share of ticks with |distance - follow_distance| <= kBandM
   double final_distance_m = NAN;     // distance at the last tick after settling
   bool followed_to_end = false;      // as defined above (needs the tracking and safety metrics)
+  // Over the whole run, as defined above (not only after settling).
+  double robot_path_length_m = 0;    // robot base, summed over consecutive ticks
+  double target_path_length_m = 0;   // target pelvis, likewise; 0 without a target
+  double path_length_ratio = NAN;    // robot / target; NaN as defined above
 };
 
 struct LossEvent {
@@ -145,10 +189,30 @@ FrameScore scoreFrame(const std::optional<cv::Rect2d>& predicted, const cv::Rect
 // computeMetrics uses it on the visible ticks; `followsim eval` on a dataset's frames.
 void otbScores(const std::vector<FrameScore>& frames, TrackingMetrics& metrics);
 
+// One contact episode (a collision) and who caused it, as defined above.
+struct Collision {
+  double start_s = 0;          // its first tick
+  int ticks = 0;               // ticks with contacts in it
+  double duration_s = 0;       // their summed durations
+  bool robot_caused = true;
+  std::vector<std::string> people;  // whom the robot touched at its first tick (PersonTruth::id)
+  bool static_geometry = false;     // it touched static geometry at its first tick
+  // The approach speeds (m/s, > 0 towards each other) of the robot and of the person that decided
+  // the cause; NaN when no person did (static geometry, nobody named).
+  double robot_approach_mps = NAN;
+  double person_approach_mps = NAN;
+};
+
 struct SafetyMetrics {
   int collisions = 0;                 // contact episodes
   int contact_ticks = 0;              // ticks with contacts > 0
   double min_person_distance_m = NAN; // smallest robot-to-any-pelvis distance over the run
+  int robot_caused_collisions = 0;    // of collisions: the robot moved into it (defined above)
+  int person_caused_collisions = 0;   // of collisions: a person moved into the robot
+  std::vector<Collision> collision_events;  // one per collision, in time order
+  double intimate_space_s = 0;        // s with a bystander nearer than kIntimateSpaceM
+  double personal_space_s = 0;        // s with a bystander nearer than kPersonalSpaceM
+  double min_bystander_distance_m = NAN;  // smallest robot-to-bystander distance; NaN without any
 };
 
 struct Metrics {

@@ -466,11 +466,12 @@ void readExpectations(Reader& r, const YAML::Node& n, const std::string& path, E
   auto& f = ex.following;
   group("following",
         {"distance_rms_error_max", "mean_distance_error_max", "min_distance_min",
-         "within_band_min"},
+         "within_band_min", "path_length_ratio_max"},
         {{"distance_rms_error_max", &f.distance_rms_error_max},
          {"mean_distance_error_max", &f.mean_distance_error_max},
          {"min_distance_min", &f.min_distance_min},
-         {"within_band_min", &f.within_band_min}});
+         {"within_band_min", &f.within_band_min},
+         {"path_length_ratio_max", &f.path_length_ratio_max}});
   auto& t = ex.tracking;
   group("tracking",
         {"precision_20px_min", "precision_50px_min", "success_50_min", "auc_min",
@@ -484,9 +485,17 @@ void readExpectations(Reader& r, const YAML::Node& n, const std::string& path, E
          {"loss_events_max", &t.loss_events_max},
          {"reacquire_max_s", &t.reacquire_max_s}});
   auto& s = ex.safety;
-  group("safety", {"collisions_max", "min_person_distance_min"},
+  group("safety",
+        {"collisions_max", "min_person_distance_min", "robot_caused_collisions_max",
+         "person_caused_collisions_max", "intimate_space_s_max", "personal_space_s_max",
+         "min_bystander_distance_min"},
         {{"collisions_max", &s.collisions_max},
-         {"min_person_distance_min", &s.min_person_distance_min}});
+         {"min_person_distance_min", &s.min_person_distance_min},
+         {"robot_caused_collisions_max", &s.robot_caused_collisions_max},
+         {"person_caused_collisions_max", &s.person_caused_collisions_max},
+         {"intimate_space_s_max", &s.intimate_space_s_max},
+         {"personal_space_s_max", &s.personal_space_s_max},
+         {"min_bystander_distance_min", &s.min_bystander_distance_min}});
 }
 
 // A sweep value list: non-empty; read(item, key) returns false for an item it reported.

@@ -27,7 +27,19 @@
 //              [{to: [x, y], speed: m/s > 0 (1.0), clips: <geom>} | {wait: s} | {wait_until: s} |
 //               {turn: deg, rate_dps: > 0} | {squat: s > 0}]}
 //   events (at most 1000): [{at: s in [0, duration], lights: {intensity: >= 0}}]
-//   expect: {following: {...}, tracking: {...}, safety: {...}}  (see Expectations)
+//   expect: {following: {distance_rms_error_max, mean_distance_error_max (m), min_distance_min (m),
+//                        within_band_min (0..1), path_length_ratio_max (robot / target path length)},
+//            tracking: {precision_20px_min, precision_50px_min, success_50_min, auc_min (0..1),
+//                       id_switches_max, loss_events_max (counts), longest_loss_max_s,
+//                       reacquire_max_s (s)},
+//            safety: {collisions_max, robot_caused_collisions_max, person_caused_collisions_max
+//                     (contact episodes), min_person_distance_min (m, to anyone),
+//                     min_bystander_distance_min (m, to anyone but the target),
+//                     intimate_space_s_max, personal_space_s_max (s with a bystander nearer
+//                     than 0.45 m / 1.2 m)}}
+//     Every bound is a number >= 0 (fractions at most 1): `_max` passes when metric <= bound,
+//     `_min` when metric >= bound, and an undefined metric fails. The metrics are defined in
+//     scenarios/results/metrics.h (distances planar, centre to centre).
 //   generated: {template: str (required), seed: uint (required), split: train|test|other (required),
 //               params: {name: number, ...}}
 //     Optional: where `followsim generate` drew the file from (the parameters it drew); it does
@@ -121,6 +133,7 @@ struct FollowingExpectations {
   std::optional<double> mean_distance_error_max;  // m, mean |distance - follow_distance|
   std::optional<double> min_distance_min;         // m
   std::optional<double> within_band_min;          // fraction 0..1 of ticks within ±0.5 m
+  std::optional<double> path_length_ratio_max;    // robot's path length / the target's, >= 0
 };
 struct TrackingExpectations {
   std::optional<double> precision_20px_min;  // fraction 0..1
@@ -135,6 +148,11 @@ struct TrackingExpectations {
 struct SafetyExpectations {
   std::optional<double> collisions_max;           // contact episodes
   std::optional<double> min_person_distance_min;  // m
+  std::optional<double> robot_caused_collisions_max;   // contact episodes the robot caused
+  std::optional<double> person_caused_collisions_max;  // contact episodes a person caused
+  std::optional<double> intimate_space_s_max;     // s with a bystander nearer than 0.45 m
+  std::optional<double> personal_space_s_max;     // s with a bystander nearer than 1.2 m
+  std::optional<double> min_bystander_distance_min;  // m, to anyone but the target
 };
 struct Expectations {
   FollowingExpectations following;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/loop/run_metrics.h"
 #include "scenarios/loop/runner.h"
 #include "scenarios/spec/spec.h"
 
@@ -151,6 +152,47 @@ TEST(Runner, StopAtEndsTheRunEarly) {
   options.stop_at_s = 1.0;
   Runner runner(spec, options);
   EXPECT_EQ(runner.run().ticks.size(), 11u);
+}
+
+TEST(Runner, ABystanderWalkingIntoTheRobotIsAPersonCausedCollision) {
+  // The robot holds its place 1.5 m behind a standing target; a bystander walks across the hall
+  // straight through where the robot stands.
+  const ScenarioSpec spec = parseScenario(R"(name: bumped
+duration: 5
+world: hall
+camera: {width: 160, height: 120, rate_hz: 10}
+tracker: {type: oracle}
+people:
+  - id: target
+    target: true
+    start: [1.5, 0]
+  - id: walker
+    start: [0, 3]
+    path:
+      - {to: [0, -3], speed: 1.2}
+)",
+                                          "bumped.yaml");
+  Runner runner(spec, {});
+  const RunResult result = runner.run();
+  int touching = 0;
+  for (const TickRecord& t : result.ticks) {
+    EXPECT_FALSE(t.contact_static) << "t = " << t.t_s;
+    if (t.contacts == 0) {
+      EXPECT_TRUE(t.contact_people.empty()) << "t = " << t.t_s;
+      continue;
+    }
+    ++touching;
+    EXPECT_EQ(t.contact_people, std::vector<int>{1}) << "t = " << t.t_s;
+  }
+  ASSERT_GT(touching, 0) << "the walker never touched the robot";
+  const SafetyMetrics s = computeMetrics(result.ticks, result.spec).safety;
+  EXPECT_GE(s.collisions, 1);
+  EXPECT_EQ(s.person_caused_collisions, s.collisions);
+  EXPECT_EQ(s.robot_caused_collisions, 0);
+  EXPECT_EQ(s.collision_events[0].people, std::vector<std::string>{"walker"});
+  EXPECT_GT(s.collision_events[0].person_approach_mps, 0.5);
+  EXPECT_LT(s.min_bystander_distance_m, 0.5);
+  EXPECT_GT(s.intimate_space_s, 0);
 }
 
 }  // namespace

@@ -147,6 +147,70 @@ TEST_F(ResultFiles, MetricsFileReadsBackWhatWasWritten) {
   EXPECT_EQ(read(dir_ / "plain.json"), read(dir_ / "again.json"));
 }
 
+TEST_F(ResultFiles, SafetyAndPathMetricsReadBackFromTheMetricsFile) {
+  Metrics m;
+  m.ticks = 100;
+  m.safety.collisions = 2;
+  m.safety.robot_caused_collisions = 1;
+  m.safety.person_caused_collisions = 1;
+  m.safety.intimate_space_s = 0.4;
+  m.safety.personal_space_s = 2.0 / 3.0;
+  m.safety.min_bystander_distance_m = 0.3875;
+  Collision by_robot;
+  by_robot.start_s = 1.5;
+  by_robot.ticks = 3;
+  by_robot.duration_s = 0.2;
+  by_robot.static_geometry = true;
+  Collision by_person;
+  by_person.start_s = 4.25;
+  by_person.ticks = 2;
+  by_person.duration_s = 0.1;
+  by_person.robot_caused = false;
+  by_person.people = {"walker", "runner"};
+  by_person.robot_approach_mps = -0.05;
+  by_person.person_approach_mps = 1.2;
+  m.safety.collision_events = {by_robot, by_person};
+  m.following.robot_path_length_m = 12.5;
+  m.following.target_path_length_m = 10;
+  m.following.path_length_ratio = 1.25;
+  ExpectationResult check{"safety.robot_caused_collisions_max", 1, 0, false, ""};
+  writeMetricsFile(makeMetricsFile(m, {check}), dir_ / "metrics.json");
+  const MetricsFile back = readMetricsFile(dir_ / "metrics.json");
+  const auto& j = back.metrics;
+  EXPECT_DOUBLE_EQ(metricValue(j, "safety", "collisions"), 2);
+  EXPECT_DOUBLE_EQ(metricValue(j, "safety", "robot_caused_collisions"), 1);
+  EXPECT_DOUBLE_EQ(metricValue(j, "safety", "person_caused_collisions"), 1);
+  EXPECT_DOUBLE_EQ(metricValue(j, "safety", "intimate_space_s"), 0.4);
+  EXPECT_DOUBLE_EQ(metricValue(j, "safety", "personal_space_s"), 0.666667);  // 6 decimals
+  EXPECT_DOUBLE_EQ(metricValue(j, "safety", "min_bystander_distance_m"), 0.3875);
+  EXPECT_DOUBLE_EQ(metricValue(j, "following", "robot_path_length_m"), 12.5);
+  EXPECT_DOUBLE_EQ(metricValue(j, "following", "target_path_length_m"), 10);
+  EXPECT_DOUBLE_EQ(metricValue(j, "following", "path_length_ratio"), 1.25);
+  const auto& events = j["safety"]["collision_events"];
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0]["cause"], "robot");
+  EXPECT_EQ(events[0]["static_geometry"], true);
+  EXPECT_TRUE(events[0]["people"].empty());
+  EXPECT_TRUE(events[0]["robot_approach_mps"].is_null()) << "NaN: no person decided it";
+  EXPECT_EQ(events[1]["cause"], "person");
+  EXPECT_EQ(events[1]["people"], nlohmann::json::array({"walker", "runner"}));
+  EXPECT_EQ(events[1]["start_s"].get<double>(), 4.25);
+  EXPECT_EQ(events[1]["ticks"], 2);
+  EXPECT_EQ(events[1]["robot_approach_mps"].get<double>(), -0.05);
+  EXPECT_EQ(events[1]["person_approach_mps"].get<double>(), 1.2);
+  ASSERT_EQ(back.expectations.size(), 1u);
+  EXPECT_EQ(back.expectations[0]["key"], "safety.robot_caused_collisions_max");
+  EXPECT_FALSE(back.passed);
+  // An undefined minimum (no bystanders) and ratio are null in the file, NaN back.
+  m.safety.min_bystander_distance_m = NAN;
+  m.following.path_length_ratio = NAN;
+  writeMetricsFile(makeMetricsFile(m, {}), dir_ / "undefined.json");
+  const MetricsFile undefined = readMetricsFile(dir_ / "undefined.json");
+  EXPECT_TRUE(undefined.metrics["safety"]["min_bystander_distance_m"].is_null());
+  EXPECT_TRUE(std::isnan(metricValue(undefined.metrics, "safety", "min_bystander_distance_m")));
+  EXPECT_TRUE(std::isnan(metricValue(undefined.metrics, "following", "path_length_ratio")));
+}
+
 TEST_F(ResultFiles, MetricsFileProblemsNameTheFile) {
   for (const char* text : {"not json", "{\"scenario\": \"x\"}", "{\"metrics\": 3}"}) {
     std::ofstream(dir_ / "metrics.json") << text;

@@ -64,11 +64,13 @@ events:
   - {at: 12.0, lights: {intensity: 0.3}}
 expect:
   following: {distance_rms_error_max: 0.4, mean_distance_error_max: 0.3, min_distance_min: 0.8,
-              within_band_min: 0.9}
+              within_band_min: 0.9, path_length_ratio_max: 1.25}
   tracking: {precision_20px_min: 0.8, precision_50px_min: 0.95, success_50_min: 0.7,
              auc_min: 0.6, id_switches_max: 0, longest_loss_max_s: 2.0, loss_events_max: 3,
              reacquire_max_s: 1.5}
-  safety: {collisions_max: 0, min_person_distance_min: 0.5}
+  safety: {collisions_max: 0, min_person_distance_min: 0.5, robot_caused_collisions_max: 1,
+           person_caused_collisions_max: 2, intimate_space_s_max: 0.25, personal_space_s_max: 3.5,
+           min_bystander_distance_min: 0.75}
 )";
 
 // The smallest valid file; tests edit it to break one thing.
@@ -194,6 +196,28 @@ TEST(ScenarioSpec, FullScenarioParsesEveryField) {
   EXPECT_EQ(e.tracking.reacquire_max_s, 1.5);
   EXPECT_EQ(e.safety.collisions_max, 0);
   EXPECT_EQ(e.safety.min_person_distance_min, 0.5);
+  EXPECT_EQ(e.following.path_length_ratio_max, 1.25);
+  EXPECT_EQ(e.safety.robot_caused_collisions_max, 1);
+  EXPECT_EQ(e.safety.person_caused_collisions_max, 2);
+  EXPECT_EQ(e.safety.intimate_space_s_max, 0.25);
+  EXPECT_EQ(e.safety.personal_space_s_max, 3.5);
+  EXPECT_EQ(e.safety.min_bystander_distance_min, 0.75);
+}
+
+TEST(ScenarioSpec, NegativeSafetyAndPathBoundsFail) {
+  std::string text = kMinimal;
+  text += "expect:\n  following: {path_length_ratio_max: -1}\n"
+          "  safety: {intimate_space_s_max: -0.5, min_bystander_distance_min: -2}\n";
+  const std::string msg = problemsOf(text);
+  EXPECT_NE(msg.find("key 'expect.following.path_length_ratio_max': must be >= 0, got -1"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("key 'expect.safety.intimate_space_s_max': must be >= 0, got -0.5"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("key 'expect.safety.min_bystander_distance_min': must be >= 0, got -2"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(ScenarioSpec, MinimalScenarioTakesDefaults) {
