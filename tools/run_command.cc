@@ -103,8 +103,26 @@ int runScenario(const RunArgs& args) {
   std::cout << fmt::format("  tracking: precision@20px {}, precision@50px {}, success@0.5 {}, AUC {}\n",
                            fmtOr(t.precision_20px, "{:.3f}"), fmtOr(t.precision_50px, "{:.3f}"),
                            fmtOr(t.success_50, "{:.3f}"), fmtOr(t.auc, "{:.3f}"));
-  std::cout << fmt::format("  safety: {} collisions, nearest person {} m\n", metrics.safety.collisions,
-                           fmtOr(metrics.safety.min_person_distance_m, "{:.2f}"));
+  const auto& sa = metrics.safety;
+  std::cout << fmt::format("  safety: {} collisions ({} robot-caused, {} person-caused), nearest person {} m; "
+                           "bystanders: nearest {} m, {:.2f} s in intimate space (< {} m), {:.2f} s in "
+                           "personal space (< {} m)\n",
+                           sa.collisions, sa.robot_caused_collisions, sa.person_caused_collisions,
+                           fmtOr(sa.min_person_distance_m, "{:.2f}"), fmtOr(sa.min_bystander_distance_m, "{:.2f}"),
+                           sa.intimate_space_s, kIntimateSpaceM, sa.personal_space_s, kPersonalSpaceM);
+  for (const Collision& c : sa.collision_events) {
+    std::string with;
+    for (const auto& id : c.people) with += (with.empty() ? "" : ", ") + id;
+    if (c.static_geometry) with += with.empty() ? "static geometry" : " and static geometry";
+    std::cout << fmt::format("    collision at {:.2f} s ({:.2f} s) with {}: {}-caused", c.start_s, c.duration_s,
+                             with.empty() ? "unknown" : with, c.robot_caused ? "robot" : "person");
+    if (std::isfinite(c.robot_approach_mps))
+      std::cout << fmt::format(" (approach: robot {:.2f} m/s, person {:.2f} m/s)", c.robot_approach_mps,
+                               c.person_approach_mps);
+    std::cout << "\n";
+  }
+  std::cout << fmt::format("  path: robot {:.2f} m, target {:.2f} m, ratio {}\n", f.robot_path_length_m,
+                           f.target_path_length_m, fmtOr(f.path_length_ratio, "{:.3f}"));
   for (const auto& c : checks) std::cout << "  " << describe(c) << "\n";
   std::cout << fmt::format("{}: outputs in {}\n", passed ? "PASSED" : "FAILED", out.string());
   return passed ? kExitOk : kExitExpectationFailed;
