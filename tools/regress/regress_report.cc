@@ -262,6 +262,43 @@ std::string cell(const json& metrics, const char* group, const char* key, const 
   return std::isfinite(v) ? fmt::format(fmt::runtime(f), v) : std::string("n/a");
 }
 
+// The run's safety figures and path lengths in a sentence, and its collisions with their causes
+// (metrics.json's safety.collision_events); empty without a safety group.
+std::string safetySection(const json& m) {
+  if (!m.is_object() || !m.contains("safety") || !m["safety"].is_object()) return "";
+  std::string h = fmt::format(
+      "<p class=\"safety\">Safety: {} collisions ({} robot-caused, {} person-caused); nearest person {} m, nearest "
+      "bystander {} m; {} s in a bystander's intimate space (&lt; {} m), {} s in personal space (&lt; {} m). Path: "
+      "robot {} m, target {} m, ratio {}.</p>\n",
+      cell(m, "safety", "collisions", "{:.0f}"), cell(m, "safety", "robot_caused_collisions", "{:.0f}"),
+      cell(m, "safety", "person_caused_collisions", "{:.0f}"), cell(m, "safety", "min_person_distance_m", "{:.2f}"),
+      cell(m, "safety", "min_bystander_distance_m", "{:.2f}"), cell(m, "safety", "intimate_space_s", "{:.2f}"),
+      kIntimateSpaceM, cell(m, "safety", "personal_space_s", "{:.2f}"), kPersonalSpaceM,
+      cell(m, "following", "robot_path_length_m", "{:.2f}"), cell(m, "following", "target_path_length_m", "{:.2f}"),
+      cell(m, "following", "path_length_ratio", "{:.2f}"));
+  const json& events = m["safety"].value("collision_events", json::array());
+  if (!events.is_array() || events.empty()) return h;
+  auto number = [](const json& e, const char* key) {
+    return e.contains(key) && e[key].is_number() ? e[key].get<double>() : NAN;
+  };
+  h += "<ul class=\"collisions\">\n";
+  for (const json& e : events) {
+    if (!e.is_object()) continue;
+    std::string with;
+    for (const json& id : e.value("people", json::array()))
+      if (id.is_string()) with += (with.empty() ? "" : ", ") + id.get<std::string>();
+    if (e.value("static_geometry", false)) with += with.empty() ? "static geometry" : " and static geometry";
+    const bool by_robot = e.value("cause", "robot") == "robot";
+    h += fmt::format("<li class=\"{}\">{:.2f} s, for {:.2f} s: {}-caused, with {}", by_robot ? "fail" : "note",
+                     number(e, "start_s"), number(e, "duration_s"), by_robot ? "robot" : "person",
+                     html(with.empty() ? "unknown" : with));
+    if (const double robot = number(e, "robot_approach_mps"); std::isfinite(robot))
+      h += fmt::format(" (approach: robot {:.2f} m/s, person {:.2f} m/s)", robot, number(e, "person_approach_mps"));
+    h += "</li>\n";
+  }
+  return h + "</ul>\n";
+}
+
 std::string image(const fs::path& png, const std::string& alt) {
   const std::string bytes = readBytes(png);
   if (bytes.empty()) return "<p class=\"note\">no " + html(png.filename().string()) + "</p>\n";
@@ -387,8 +424,13 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
     for (const auto& n : summary.added_runs) h += "<p class=\"note\">added: " + html(n) + "</p>\n";
     for (const auto& n : summary.removed_runs) h += "<p class=\"note\">removed: " + html(n) + "</p>\n";
   }
-  h += "<table><tr><th>scenario</th><th>result</th><th>mean distance m</th><th>RMS error m</th><th>precision@50px</th>"
-       "<th>success@0.5</th><th>id switches</th><th>longest loss s</th><th>collisions</th>";
+  const std::vector<std::string> titles = {"scenario", "result", "mean distance m", "RMS error m", "precision@50px",
+                                           "success@0.5", "id switches", "longest loss s", "collisions",
+                                           "robot-caused", "nearest bystander m", "intimate space s",
+                                           "personal space s", "path ratio"};
+  const size_t columns = titles.size() + (compared ? 1 : 0);
+  h += "<table><tr>";
+  for (const auto& t : titles) h += "<th>" + html(t) + "</th>";
   h += compared ? "<th>regressed</th></tr>\n" : "</tr>\n";
   for (size_t i = 0; i < summary.runs.size(); ++i) {
     const RunOutcome& r = summary.runs[i];
@@ -399,17 +441,22 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
       for (size_t k = begin; k < end; ++k) passed += summary.runs[k].passed() ? 1 : 0;
       h += fmt::format("<tr class=\"group\"><td colspan=\"{}\">{} (sweep): <span class=\"{}\">{} of {} passed</span>"
                        "</td></tr>\n",
-                       compared ? 10 : 9, html(r.scenario_file), passed == static_cast<int>(end - begin) ? "pass" : "fail",
+                       columns, html(r.scenario_file), passed == static_cast<int>(end - begin) ? "pass" : "fail",
                        passed, end - begin);
     }
     const std::string label = r.variant.empty() ? html(r.name) : "<span class=\"variant\">" + html(r.variant) + "</span>";
     h += fmt::format("<tr><td><a href=\"#{0}\">{10}</a></td><td class=\"{1}\">{2}</td><td>{3}</td><td>{4}</td><td>{5}</td>"
-                     "<td>{6}</td><td>{7}</td><td>{8}</td><td>{9}</td></tr>\n",
+                     "<td>{6}</td><td>{7}</td><td>{8}</td><td>{9}</td>",
                      html(r.name), statusClass(r), toString(r.status), cell(m, "following", "mean_distance_m", "{:.2f}"),
                      cell(m, "following", "rms_error_m", "{:.3f}"), cell(m, "tracking", "precision_50px", "{:.3f}"),
                      cell(m, "tracking", "success_50", "{:.3f}"), cell(m, "tracking", "id_switches", "{:.0f}"),
                      cell(m, "tracking", "longest_loss_s", "{:.2f}"), cell(m, "safety", "collisions", "{:.0f}"),
                      label);
+    h += fmt::format("<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                     cell(m, "safety", "robot_caused_collisions", "{:.0f}"),
+                     cell(m, "safety", "min_bystander_distance_m", "{:.2f}"),
+                     cell(m, "safety", "intimate_space_s", "{:.2f}"), cell(m, "safety", "personal_space_s", "{:.2f}"),
+                     cell(m, "following", "path_length_ratio", "{:.2f}"));
     if (compared) {
       h.resize(h.size() - std::string("</tr>\n").size());
       h += r.regressions.empty() ? std::string("<td>0</td></tr>\n")
@@ -443,6 +490,7 @@ void writeReport(const Summary& summary, const fs::path& out_dir) {
         h += "<li class=\"fail\">regressed " + html(describeRegression(g)) + "</li>\n";
       h += "</ul>\n";
     }
+    h += safetySection(r.metrics);
     const Timeline tl = timelineColumns(dir / "timeline.csv");
     if (tl.empty()) {
       if (!r.broken()) h += "<p class=\"note\">no timeline.csv</p>\n";

@@ -291,6 +291,7 @@ std::string formatTable(const Summary& s, const fs::path& out_dir) {
   std::vector<Column> columns = {{"scenario", true},  {"result", true},  {"dist m", false},
                                        {"RMS err m", false}, {"P@50px", false}, {"S@0.5", false},
                                        {"id sw", false},     {"loss max s", false}, {"coll", false},
+                                       {"robot coll", false}, {"bystander m", false}, {"path x", false},
                                        {"wall s", false}, {"regressed", false}};
   std::vector<std::vector<std::string>> rows;
   for (const RunOutcome& r : s.runs) {
@@ -300,7 +301,10 @@ std::string formatTable(const Summary& s, const fs::path& out_dir) {
                     fixed(metricValue(m, "following", "mean_distance_m"), 2), fixed(metricValue(m, "following", "rms_error_m"), 3),
                     fixed(metricValue(m, "tracking", "precision_50px"), 3), fixed(metricValue(m, "tracking", "success_50"), 3),
                     integer(metricValue(m, "tracking", "id_switches")), fixed(metricValue(m, "tracking", "longest_loss_s"), 2),
-                    integer(metricValue(m, "safety", "collisions")), fixed(r.wall_s, 1),
+                    integer(metricValue(m, "safety", "collisions")),
+                    integer(metricValue(m, "safety", "robot_caused_collisions")),
+                    fixed(metricValue(m, "safety", "min_bystander_distance_m"), 2),
+                    fixed(metricValue(m, "following", "path_length_ratio"), 2), fixed(r.wall_s, 1),
                     s.compared_with.empty() ? std::string() : std::to_string(r.regressions.size())});
   }
   if (s.compared_with.empty()) {  // the "regressed" column only with --compare

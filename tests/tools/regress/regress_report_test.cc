@@ -87,6 +87,18 @@ class RegressReport : public ::testing::Test {
     writeTimeline(dir_ / "alpha");
     writeText(dir_ / "alpha" / "precision.png", "foobar");
     writeText(dir_ / "alpha" / "thumbs" / "00002_lost.jpg", "fo");
+    alpha.metrics["safety"] = {
+        {"collisions", 2}, {"robot_caused_collisions", 1}, {"person_caused_collisions", 1},
+        {"min_person_distance_m", 0.41}, {"min_bystander_distance_m", 0.52}, {"intimate_space_s", 0.3},
+        {"personal_space_s", 2.5},
+        {"collision_events",
+         json::array({{{"start_s", 1.5}, {"duration_s", 0.2}, {"cause", "robot"}, {"people", json::array()},
+                       {"static_geometry", true}, {"robot_approach_mps", nullptr}, {"person_approach_mps", nullptr}},
+                      {{"start_s", 4.25}, {"duration_s", 0.1}, {"cause", "person"}, {"people", {"walker <b>"}},
+                       {"static_geometry", false}, {"robot_approach_mps", -0.05}, {"person_approach_mps", 1.2}}})}};
+    alpha.metrics["following"]["robot_path_length_m"] = 12.5;
+    alpha.metrics["following"]["target_path_length_m"] = 10.0;
+    alpha.metrics["following"]["path_length_ratio"] = 1.25;
 
     RunOutcome beta = outcome("beta", RunStatus::kFailed);
     beta.expectations = json::array(
@@ -189,7 +201,7 @@ TEST_F(RegressReport, ListsFailedExpectationsAndGroupsTheSweep) {
   EXPECT_NE(section(html_, "beta").find("<li class=\"fail\">tracking.precision_50px_min = 0.812, bound &gt;= 0.95</li>"),
             std::string::npos)
       << section(html_, "beta");
-  EXPECT_NE(html_.find("<tr class=\"group\"><td colspan=\"9\">suite/grid.yaml (sweep): <span class=\"fail\">1 of 2 "
+  EXPECT_NE(html_.find("<tr class=\"group\"><td colspan=\"14\">suite/grid.yaml (sweep): <span class=\"fail\">1 of 2 "
                        "passed</span></td></tr>"),
             std::string::npos)
       << html_;
@@ -200,6 +212,34 @@ TEST_F(RegressReport, ListsFailedExpectationsAndGroupsTheSweep) {
                        "failed</span>, 1 did not finish.</p>"),
             std::string::npos)
       << html_.substr(0, 3000);
+}
+
+TEST_F(RegressReport, ShowsSafetyFiguresAndEachCollisionWithItsCause) {
+  // The overview: a header per column, and alpha's safety cells after its collisions.
+  for (const char* title : {"<th>robot-caused</th>", "<th>nearest bystander m</th>", "<th>intimate space s</th>",
+                            "<th>personal space s</th>", "<th>path ratio</th>"})
+    EXPECT_EQ(countOf(html_, title), 1u) << title;
+  EXPECT_NE(html_.find("<td>2</td><td>1</td><td>0.52</td><td>0.30</td><td>2.50</td><td>1.25</td></tr>"),
+            std::string::npos)
+      << html_.substr(0, 6000);
+  const std::string alpha = section(html_, "alpha");
+  EXPECT_NE(alpha.find("Safety: 2 collisions (1 robot-caused, 1 person-caused); nearest person 0.41 m, nearest "
+                       "bystander 0.52 m; 0.30 s in a bystander's intimate space (&lt; 0.45 m), 2.50 s in personal "
+                       "space (&lt; 1.2 m). Path: robot 12.50 m, target 10.00 m, ratio 1.25."),
+            std::string::npos)
+      << alpha;
+  EXPECT_NE(alpha.find("<li class=\"fail\">1.50 s, for 0.20 s: robot-caused, with static geometry</li>"),
+            std::string::npos)
+      << alpha;
+  EXPECT_NE(alpha.find("<li class=\"note\">4.25 s, for 0.10 s: person-caused, with walker &lt;b&gt; (approach: "
+                       "robot -0.05 m/s, person 1.20 m/s)</li>"),
+            std::string::npos)
+      << alpha;
+  // A run without a safety group (an older metrics.json) gets no safety paragraph; only alpha has
+  // collisions to list.
+  const std::string gamma = section(html_, "gamma");
+  EXPECT_EQ(gamma.find("Safety:"), std::string::npos) << gamma;
+  EXPECT_EQ(countOf(html_, "class=\"collisions\""), 1u);
 }
 
 TEST(RegressReportWrite, UnwritableFolderThrowsNamingTheFile) {

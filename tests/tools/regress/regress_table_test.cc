@@ -75,6 +75,35 @@ TEST_F(RegressTable, PassedRowShowsItsMetrics) {
   EXPECT_NE(lineStartingWith(t, "slow ").find("TIMEOUT"), std::string::npos) << t;
 }
 
+TEST_F(RegressTable, SafetyColumnsShowRobotCausedCollisionsNearestBystanderAndPathRatio) {
+  summary_.runs[0].metrics["safety"]["robot_caused_collisions"] = 3;
+  summary_.runs[0].metrics["safety"]["min_bystander_distance_m"] = 0.734;
+  summary_.runs[0].metrics["following"]["path_length_ratio"] = 1.087;
+  const std::string t = followsim::tools::formatTable(summary_, dir_.path());
+  const std::string header = t.substr(0, t.find('\n'));
+  const size_t coll = header.find("coll"), robot = header.find("robot coll"), bystander = header.find("bystander m"),
+               path = header.find("path x"), wall = header.find("wall s");
+  ASSERT_NE(robot, std::string::npos) << header;
+  ASSERT_NE(bystander, std::string::npos) << header;
+  ASSERT_NE(path, std::string::npos) << header;
+  EXPECT_LT(coll, robot) << header;
+  EXPECT_LT(robot, bystander) << header;
+  EXPECT_LT(bystander, path) << header;
+  EXPECT_LT(path, wall) << header;
+  // Right-aligned cells end under the end of their title.
+  const std::string row = lineStartingWith(t, "plain_pass ");
+  auto endsUnder = [&](const std::string& cell, size_t title_at, const std::string& title) {
+    const size_t end = title_at + title.size();
+    return end >= cell.size() && row.compare(end - cell.size(), cell.size(), cell) == 0;
+  };
+  EXPECT_TRUE(endsUnder("3", robot, "robot coll")) << header << "\n" << row;
+  EXPECT_TRUE(endsUnder("0.73", bystander, "bystander m")) << header << "\n" << row;
+  EXPECT_TRUE(endsUnder("1.09", path, "path x")) << header << "\n" << row;
+  // A run without them (an older metrics.json) shows n/a there.
+  const std::string fail = lineStartingWith(t, "plain_fail ");
+  EXPECT_EQ(fail.compare(path + 6 - 3, 3, "n/a"), 0) << header << "\n" << fail;
+}
+
 TEST_F(RegressTable, CrashedRunShowsWhyAndTheLastFiveLinesOfItsLog) {
   const std::string t = followsim::tools::formatTable(summary_, dir_.path());
   const std::string log = (dir_ / "segv" / "log.txt").string();
