@@ -540,9 +540,13 @@ struct StereoPersonTracker::Impl {
     const bool target_fixed = best && !lost && !restart && !best->bearing_only;
     std::optional<Eigen::Vector2d> target_p_O;
     if (target_fixed) target_p_O = best->p_O;
-    std::vector<PersonMeasurement> detections = otherDetections(frame, odom, candidates, best);
-    for (const auto& m : otherDetections(frame, odom, look_alikes, nullptr)) detections.push_back(m);
-    others.update(detections, frame.stamp_s, target_p_O, kalman);
+    // Without a track to feed or a fix to start one beside, the other detections' ranges would
+    // be measured for nothing.
+    if (target_p_O || !others.tracks().empty()) {
+      std::vector<PersonMeasurement> detections = otherDetections(frame, odom, candidates, best);
+      for (const auto& m : otherDetections(frame, odom, look_alikes, nullptr)) detections.push_back(m);
+      others.update(detections, frame.stamp_s, target_p_O, kalman);
+    }
     if (best) {
       if (lost || restart) kalman.init(best->p_O, best->R_O);
       else kalman.update(best->p_O, best->R_O);
