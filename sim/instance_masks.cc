@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/person_lod.h"
 #include "sim/world.h"
 
 namespace followsim {
@@ -125,6 +126,8 @@ void instanceMaskFromDepth(const World& world, int which, const cv::Mat& depth, 
   // and a millimetre for the depth's float rounding.
   const double slices = std::max(3, m->vis.quality.numslices), stacks = std::max(2, m->vis.quality.numstacks);
   const double sag = 1 - std::cos(std::numbers::pi / slices) * std::cos(std::numbers::pi / (2 * stacks));
+  const CameraConfig& camera = world.config().camera;
+  const double lod_px = camera.shadows ? 0 : camera.lod_px;
 
   std::vector<GeomInCamera> geoms;
   cv::Rect all;
@@ -143,7 +146,16 @@ void instanceMaskFromDepth(const World& world, int which, const cv::Mat& depth, 
     const double radius = g.type == mjGEOM_BOX ? 0.0
                           : g.type == mjGEOM_ELLIPSOID ? g.size.maxCoeff()
                                                        : g.size[0];
-    g.tolerance_m = static_cast<float>(1.5 * radius * sag + 1e-3);
+    // A distant part drawn coarser (camera lod_px, sim/person_lod.h) lies inside by its level's
+    // sag; the level is looked up for a slightly smaller radius, so never a finer one than drawn.
+    double part_sag = sag;
+    const double near_z = p_CG.z() - m->geom_rbound[gi];
+    if (lod_px > 0 && near_z > 0.05) {
+      const LodLevel level = lodLevel(0.95 * k.fx * lodRadius(g.type, g.size.data()) / near_z, lod_px,
+                                      m->vis.quality.numslices, m->vis.quality.numstacks);
+      if (level.slices > 0) part_sag = std::max(sag, tessellationSag(level.slices, level.stacks));
+    }
+    g.tolerance_m = static_cast<float>(1.5 * radius * part_sag + 1e-3);
     g.id = static_cast<unsigned short>(person + 1);
 
     // Pixels the geom's box can cover. Corners behind the near plane are projected as if on it:

@@ -26,6 +26,10 @@ struct CameraConfig {
   // 0 = none. Drawn per tick from the scene's seed and the tick, so a seed replays the same noise;
   // depth and instance masks are never noisy.
   double noise_sigma = 0;
+  // Level of detail for distant people (sim/person_lod.h): a body part whose silhouette moves by
+  // at most this many pixels when drawn coarser is drawn coarser, in one batch; 0 = off (every
+  // part as MuJoCo draws it). Off with shadows.
+  double lod_px = 0;
 };
 
 struct RobotConfig {

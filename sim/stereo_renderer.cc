@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/mujoco_util.h"
+#include "sim/person_lod.h"
 #include "sim/world.h"
 
 namespace followsim {
@@ -34,7 +35,7 @@ double cameraNearPlane_m(const mjModel* m) {
 
 StereoRenderer::StereoRenderer(World& world, const CameraConfig& camera)
     : world_(world), width_(camera.width), height_(camera.height), noise_sigma_(camera.noise_sigma),
-      rate_hz_(camera.rate_hz) {
+      rate_hz_(camera.rate_hz), lod_px_(camera.shadows ? 0 : camera.lod_px) {
   mjModel* m = world.mutableModel();
   m->vis.global.offwidth = width_;
   m->vis.global.offheight = height_;
@@ -86,6 +87,18 @@ void StereoRenderer::draw(int which) {
   // drawn costs tens of microseconds.
   const Eigen::Isometry3d X_CW = world_.cameraPose_W(which).inverse();
   const CameraIntrinsics& k = world_.calibration().intrinsics;
+  // The batch is drawn after everything mjr_render draws, so only where nothing is blended over it.
+  bool batch = lod_px_ > 0;
+  const Eigen::Vector3d p_WC = X_CW.inverse().translation();
+  for (int g = 0; g < scene_.ngeom && batch; ++g) {
+    const mjvGeom& geom = scene_.geoms[g];
+    const bool plane_from_behind =
+        geom.type == mjGEOM_PLANE && (p_WC.x() - geom.pos[0]) * geom.mat[2] + (p_WC.y() - geom.pos[1]) * geom.mat[5] +
+                                             (p_WC.z() - geom.pos[2]) * geom.mat[8] < 0;
+    batch = geom.rgba[3] >= 0.995f && !plane_from_behind;
+  }
+  lod_batch_.clear();
+  const mjModel* m = world_.model();
   int kept = 0;
   for (int g = 0; g < scene_.ngeom; ++g) {
     const mjvGeom& geom = scene_.geoms[g];
@@ -104,12 +117,24 @@ void StereoRenderer::draw(int which) {
         const double v0 = k.cy + k.fy * std::min((p.y() - r) / zn, (p.y() - r) / (p.z() + r));
         const double v1 = k.cy + k.fy * std::max((p.y() + r) / zn, (p.y() + r) / (p.z() + r));
         skip = u1 < 0 || u0 > k.width || v1 < 0 || v0 > k.height;
+        // A person's part far enough that a coarser tessellation moves its outline by at most
+        // lod_px: into the batch, judged at the nearest point of its bounding sphere.
+        if (!skip && batch && geom.objtype == mjOBJ_GEOM && world_.personOfGeom(geom.objid) >= 0 &&
+            lod_batch_.accepts(geom)) {
+          const LodLevel level = lodLevel(k.fx * lodRadius(geom.type, geom.size) / zn, lod_px_,
+                                          m->vis.quality.numslices, m->vis.quality.numstacks);
+          if (level.slices > 0) {
+            lod_batch_.add(geom, level);
+            skip = true;
+          }
+        }
       }
     }
     if (!skip) scene_.geoms[kept++] = geom;
   }
   scene_.ngeom = kept;
   mjr_render(mjrRect{0, 0, width_, height_}, &scene_, &context_);
+  lod_batch_.draw(std::min(mjMAXLIGHT, scene_.nlight));
 }
 
 void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_left, cv::Mat* depth_right) {

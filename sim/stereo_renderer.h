@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "sim/person_lod.h"
 #include "sim/scene_config.h"
 #include "tracking/types.h"
 
@@ -60,6 +61,9 @@ class StereoRenderer {
   std::vector<unsigned char> rgb_;
   std::vector<float> zbuffer_;
   double noise_sigma_ = 0, rate_hz_ = 15;
+  // camera.lod_px, 0 with shadows (the batch casts none); the distant parts of this view.
+  double lod_px_ = 0;
+  LodBatch lod_batch_;
 };
 
 // Adds zero-mean, approximately Gaussian noise of standard deviation `sigma` (grey levels) to

@@ -1,5 +1,7 @@
 // followsim bench: render-only stereo pairs per second against closed-loop ticks per second on
-// the same scenario, measured alternately in one process so both see the same machine state.
+// the same scenario, measured alternately in one process so both see the same machine state; or,
+// with --people, render-only pairs per second of the same scene with several numbers of people,
+// and the social force model's cost per tick.
 
 #include <fmt/format.h>
 
@@ -15,6 +17,7 @@
 #include "scenarios/spec/sweep.h"
 #include "tools/commands.h"
 #include "scenarios/loop/render_bench.h"
+#include "sim/egl_context.h"
 
 namespace followsim::tools {
 
@@ -32,6 +35,8 @@ struct BenchArgs {
   int repeats = 3;
   std::string tracker = "oracle";
   std::string json;
+  std::vector<int> people;  // --people: render-only per number of people
+  double lod_px = -1;       // --lod: replaces camera.lod_px; < 0: the scenario's
 };
 
 double median(std::vector<double> v) {
@@ -49,8 +54,58 @@ double closedLoop(const ScenarioSpec& spec, int frames, const std::string& track
   return r.ticks.size() / r.cost.wall_s;
 }
 
+// Render-only pairs/s for each number of people, the counts alternating within each repeat; the
+// social force model's milliseconds per tick with the most people.
+int peopleBench(const BenchArgs& args, const ScenarioSpec& spec) {
+  std::vector<ScenarioSpec> specs;
+  for (int n : args.people) specs.push_back(withPeopleCount(spec, n));
+  std::vector<std::vector<double>> fps(specs.size());
+  std::vector<double> social_ms;
+  for (int r = 0; r < args.repeats; ++r) {
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      fps[i].push_back(renderOnlyPairsPerSecond(specs[i], args.frames));
+      std::cerr << fmt::format("repeat {}: {} people, render-only {:.1f} pairs/s\n", r + 1, args.people[i],
+                               fps[i].back());
+    }
+    social_ms.push_back(socialForceMsPerTick(specs.back(), args.frames));
+  }
+  const auto& c = spec.scene.camera;
+  const EglContext& egl = processEglContext();
+  std::cout << fmt::format("bench {} by people ({}x{}, shadows {}, antialias {}, lod {} px, {} on {})\n"
+                           "  render-only stereo pairs/s, median of {}:\n"
+                           "  {:>6}  {:>8}  {:>10}\n",
+                           spec.name, c.width, c.height, c.shadows ? "on" : "off", c.antialias_samples,
+                           c.lod_px, egl.renderer(), egl.platform(), args.repeats, "people", "pairs/s",
+                           fmt::format("ratio to {}", args.people.front()));
+  std::vector<double> medians;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    medians.push_back(median(fps[i]));
+    std::cout << fmt::format("  {:>6}  {:>8.1f}  {:>10.2f}\n", args.people[i], medians.back(),
+                             medians.back() / medians.front());
+  }
+  // The laser scan's cost per tick belongs beside this line, measured the same way.
+  const double social = median(social_ms);
+  std::cout << fmt::format("  social force, {} reactive people: {:.3f} ms per tick (median of {})\n",
+                           args.people.back(), social, args.repeats);
+  if (!args.json.empty()) {
+    nlohmann::json counts = nlohmann::json::array();
+    for (std::size_t i = 0; i < specs.size(); ++i)
+      counts.push_back({{"people", args.people[i]},
+                        {"render_only_pairs_per_s", medians[i]},
+                        {"ratio", medians[i] / medians.front()},
+                        {"render_only_runs", fps[i]}});
+    nlohmann::json j{{"scenario", spec.name},          {"lod_px", c.lod_px},
+                     {"counts", counts},               {"social_force_ms_per_tick", social},
+                     {"social_force_runs", social_ms}, {"gl_renderer", egl.renderer()}};
+    writeFileAtomic(args.json, j.dump(2) + "\n");
+  }
+  return kExitOk;
+}
+
 int bench(const BenchArgs& args) {
-  const ScenarioSpec spec = loadScenarioVariant(args.scenario, args.variant);
+  ScenarioSpec spec = loadScenarioVariant(args.scenario, args.variant);
+  if (args.lod_px >= 0) spec.scene.camera.lod_px = args.lod_px;
+  if (!args.people.empty()) return peopleBench(args, spec);
   std::vector<double> render_fps, loop_fps;
   RunCost cost;
   for (int r = 0; r < args.repeats; ++r) {
@@ -98,6 +153,13 @@ void registerBench(CLI::App& app) {
       ->check(CLI::Range(1, kMaxBenchRepeats));
   cmd->add_option("--tracker", args->tracker, "tracker for the closed loop");
   cmd->add_option("--json", args->json, "also write the figures to this JSON file");
+  cmd->add_option("--people", args->people,
+                  "render-only only, for each of these numbers of people (the scenario's first N: listed, then "
+                  "crowd walkers), e.g. 1,5,10,20,40; and the social force's cost per tick with the last")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--lod", args->lod_px, "replaces the scenario's camera lod_px (level of detail, px; 0 = off)")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->callback([args] { guarded([args] { return bench(*args); }); });
 }
 

@@ -67,7 +67,7 @@ bool listWithin(Reader& r, const YAML::Node& n, const std::string& key, std::siz
 void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraConfig& cam) {
   if (!r.isMap(n, path)) return;
   r.checkKeys(n, path, {"width", "height", "fovy_deg", "baseline", "mount_height", "pitch_deg", "rate_hz",
-                        "latency_ms", "shadows", "antialias"});
+                        "latency_ms", "shadows", "antialias", "lod_px"});
   // Plain variables, not structured bindings: clang 14 (the fuzz build) cannot capture those.
   for (const auto& entry : {std::pair{"width", &cam.width}, std::pair{"height", &cam.height}}) {
     const char* name = entry.first;
@@ -95,6 +95,7 @@ void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraC
   optionalKey(n, "antialias", path, [&](auto& v, auto k) {
     if (auto x = r.integer(v, k, {0, 16})) cam.antialias_samples = static_cast<int>(*x);
   });
+  optionalKey(n, "lod_px", path, [&](auto& v, auto k) { setIf(cam.lod_px, r.number(v, k, {0, 10})); });
 }
 
 // start_ok: false when a start is given that could not be read.

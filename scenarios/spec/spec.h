@@ -10,7 +10,8 @@
 //   duration: s in (0, 3600] (required)  settle: s in [0, duration) (3)   world: str (required)
 //   camera: {width, height: int px in [1, 4096]; fovy_deg in (0, 180); baseline, mount_height: m > 0;
 //            pitch_deg in [-60, 60] (optical axis below the horizontal; 0);
-//            rate_hz in (0, 500]; latency_ms in [0, 1000]; shadows: bool; antialias: int samples in [0, 16]}
+//            rate_hz in (0, 500]; latency_ms in [0, 1000]; shadows: bool; antialias: int samples in [0, 16];
+//            lod_px: px in [0, 10] (level of detail for distant people, sim/person_lod.h; 0 = off)}
 //   robot: {start: [x, y, yaw_deg], max_speed: m/s > 0}
 //   tracker: {type: stereo|oracle|kcf|csrt|mil|boosting|plugin (or any registered tracker),
 //             oracle: {box_noise_px, range_noise_frac, latency_frames, dropout_prob,
