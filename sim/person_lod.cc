@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>

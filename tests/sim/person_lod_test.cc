@@ -91,11 +91,24 @@ TEST(PersonLodRender, ADistantPersonChangesLittleAndOnlyWithLodOn) {
 }
 
 TEST(PersonLodRender, MaskCoversTheCoarserPartsAsItCoversMujocos) {
+  // The person's pixels: nearer than the hall without anyone in it.
+  processEglContext();
+  SceneConfig empty = test::oneStandingPerson(6);
+  empty.people.clear();
+  World world(empty);
+  StereoRenderer renderer(world, empty.camera);
+  cv::Mat l, r, background;
+  renderer.renderColour(l, r, &background);
   for (double d : {6.0, 12.0}) {
-    const Frames off = renderAt(d, 0), on = renderAt(d, 0.5);
-    const int a = cv::countNonZero(off.mask), b = cv::countNonZero(on.mask);
-    ASSERT_GT(a, 100);
-    EXPECT_NEAR(b, a, 0.03 * a) << "mask pixels at " << d << " m: " << b << " with the batch, " << a << " without";
+    for (double lod_px : {0.0, 0.5}) {
+      const Frames f = renderAt(d, lod_px);
+      const cv::Mat drawn = f.depth < background - 0.01f;
+      const int person = cv::countNonZero(drawn), masked = cv::countNonZero((f.mask > 0) & drawn);
+      ASSERT_GT(person, 100);
+      EXPECT_GE(masked, 0.97 * person) << "at " << d << " m, lod_px " << lod_px << ": " << masked << " of the "
+                                       << person << " pixels drawn of the person are in its mask";
+      EXPECT_LE(cv::countNonZero(f.mask), person + person / 50) << "mask beyond the person at " << d << " m";
+    }
   }
 }
 

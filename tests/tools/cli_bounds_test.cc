@@ -63,6 +63,13 @@ TEST_F(CliBounds, BenchFramesAndRepeatsAreBounded) {
   }
 }
 
+TEST_F(CliBounds, BenchPeopleBeyondTheScenariosIsNamed) {
+  const std::string scenario = write("one.yaml", "5", "{width: 64, height: 48}").string();
+  const Result r = run("bench " + scenario + " --people 1,5 --frames 1 --repeats 1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("5 people asked of one, which has 1"), std::string::npos) << r.output;
+}
+
 TEST_F(CliBounds, BenchTrackersRefusesToHoldMoreImagesThanTheBound) {
   // 300 pairs of 4096 x 4096 are 28 GiB.
   const std::string scenario = write("big.yaml", "30", "{width: 4096, height: 4096, rate_hz: 15}").string();
