@@ -55,7 +55,7 @@ double closedLoop(const ScenarioSpec& spec, int frames, const std::string& track
 }
 
 // Render-only pairs/s for each number of people, the counts alternating within each repeat; the
-// social force model's milliseconds per tick with the most people.
+// social force model's milliseconds per tick with the last count's people.
 int peopleBench(const BenchArgs& args, const ScenarioSpec& spec) {
   std::vector<ScenarioSpec> specs;
   for (int n : args.people) specs.push_back(withPeopleCount(spec, n));

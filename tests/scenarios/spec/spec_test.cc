@@ -22,7 +22,7 @@ duration: 40
 settle: 2.5
 world: hallway
 camera: {width: 320, height: 240, fovy_deg: 70, baseline: 0.1, mount_height: 1.1, rate_hz: 10,
-         latency_ms: 50, shadows: true, antialias: 4}
+         latency_ms: 50, shadows: true, antialias: 4, lod_px: 1.5}
 robot: {start: [1, 0.5, 90], max_speed: 1.0}
 tracker:
   type: oracle
@@ -113,6 +113,7 @@ TEST(ScenarioSpec, FullScenarioParsesEveryField) {
   EXPECT_DOUBLE_EQ(c.latency_ms, 50);
   EXPECT_TRUE(c.shadows);
   EXPECT_EQ(c.antialias_samples, 4);
+  EXPECT_DOUBLE_EQ(c.lod_px, 1.5);
 
   EXPECT_DOUBLE_EQ(s.scene.robot.start.x(), 1);
   EXPECT_DOUBLE_EQ(s.scene.robot.start.y(), 0.5);
