@@ -15,7 +15,7 @@ option(FOLLOWSIM_BUILD_PYTHON "Build the Python package followsim (python/) when
 
 include(cmake/FollowsimWarnings.cmake)
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect video videoio tracking)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect video videoio tracking calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Where the data files live when nothing overrides it (FOLLOWSIM_MODELS_DIR, FOLLOWSIM_SCENARIOS_DIR).

@@ -28,9 +28,28 @@ struct CameraConfig {
   double noise_sigma = 0;
 };
 
+// Where the controller's obstacle scan comes from (`robot: {scan: {...}}`; tracking/planar_scan.h).
+// kLaser: a planar laser scanner on the robot (sim/laser_scanner.h: MuJoCo ray casts against the
+// static geometry and people, never the robot itself). kStereo: per image column, the nearest
+// stereo depth in a height band above the floor (tracking/depth_scan.h). kNone: no scan.
+enum class ScanSource { kNone, kLaser, kStereo };
+struct ScanConfig {
+  ScanSource source = ScanSource::kNone;
+  int beams = 360;                     // laser: beams spread evenly over fov_rad
+  double fov_rad = 6.283185307179586;  // laser: centred on forward (2 pi: all round)
+  double range_min_m = 0.05;           // returns nearer than this are dropped
+  double range_max_m = 10;             // returns farther than this are none
+  double rate_hz = 0;                  // scans per second, at most the camera rate; 0: every tick
+  double noise_sigma_m = 0.01;         // laser: Gaussian range noise, drawn from the scene's seed
+  double height_m = 0.27;              // laser: beam plane above the floor (below the knee)
+  double forward_m = 0.2;              // laser: ahead of the robot base origin
+  double band_min_m = 0.1, band_max_m = 1.8;  // stereo: the heights above the floor that count
+};
+
 struct RobotConfig {
   Eigen::Vector3d start{0, 0, 0};  // x_m, y_m, yaw_rad in the world frame
   double max_speed_mps = 1.2;
+  ScanConfig scan;
 };
 
 // A MuJoCo builtin texture (<texture builtin=...>) for a surface: clothes, floor or walls.

@@ -47,12 +47,12 @@ followsim_module_tests(scenarios/datasets QUICK "*" LIBS followsim::datasets)
 # The command line without the simulator: track and eval (built with FOLLOWSIM_BUILD_SIM=OFF).
 followsim_module_tests(tools/nosim QUICK "*" LIBS followsim::datasets)
 if(FOLLOWSIM_BUILD_SIM)
-  followsim_module_tests(sim QUICK "PersonScript.*:*StaticGeometry*:SocialForce.*:ReactivePeople*" LIBS followsim::sim)
+  followsim_module_tests(sim QUICK "PersonScript.*:*StaticGeometry*:SocialForce.*:ReactivePeople*:LaserScanner*" LIBS followsim::sim)
   followsim_module_tests(scenarios/spec QUICK "ScenarioSpec.*:ScenarioClearance.*:ScenarioBounds.*:ScenarioFiles.*:Sweep.*:RunList.*:*Generator*" LIBS followsim::spec)
   followsim_plugin_paths(spec_tests)
   followsim_module_tests(scenarios/loop
     QUICK "Metrics.*:SafetyMetrics.*:RenderBounds.*"
-    SCENARIO "Repository/EveryScenario.*:Scenarios.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*:ChallengeLabels.*"
+    SCENARIO "Repository/EveryScenario.*:Scenarios.*:DoorwayFollow.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*:ChallengeLabels.*"
     LIBS followsim::loop)
   followsim_module_tests(tools/regress QUICK "*" LIBS followsim::regress)
   followsim_module_tests(tools

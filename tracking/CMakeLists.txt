@@ -6,6 +6,7 @@ add_library(followsim_tracking STATIC
   oracle_tracker.cc
   opencv_trackers.cc
   stereo_range.cc
+  depth_scan.cc
   ground_kalman.cc
   assignment.cc
   other_people.cc

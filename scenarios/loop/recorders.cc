@@ -314,6 +314,7 @@ void writeCostJson(const RunResult& result, const fs::path& file) {
                  {"tracker", stageJson(c.stages.tracker_ms)},
                  {"tracker_wait", stageJson(c.stages.tracker_wait_ms)},
                  {"controller", stageJson(c.stages.controller_ms)},
+                 {"scan", stageJson(c.stages.scan_ms)},
                  {"tick", stageJson(c.stages.tick_ms)}};
   writeFileAtomic(file, j.dump(2) + "\n");
 }

@@ -13,11 +13,14 @@
 
 #include "control/controller_plugin.h"
 #include "control/follower.h"
+#include "control/path_follower.h"
 #include "sim/egl_context.h"
 #include "sim/ground_truth.h"
 #include "sim/instance_masks.h"
+#include "sim/laser_scanner.h"
 #include "sim/stereo_renderer.h"
 #include "sim/world.h"
+#include "tracking/depth_scan.h"
 #include "tracking/tracker.h"
 
 namespace followsim {
@@ -93,8 +96,13 @@ class TrackerThread {
   std::thread thread_;
 };
 
-// The Follower, or the scenario's controller plugin.
+// The Follower, the PathFollower, or the scenario's controller plugin.
 std::unique_ptr<Controller> makeController(const ScenarioSpec& spec) {
+  if (spec.controller_type == "path_follower") {
+    PathFollowerParams params = spec.path_follower;
+    params.follower = spec.controller;
+    return std::make_unique<PathFollower>(params);
+  }
   if (spec.controller_plugin.library.empty()) return std::make_unique<Follower>(spec.controller);
   ControllerContext context;
   context.follow_distance_m = spec.controller.follow_distance_m;
@@ -120,6 +128,11 @@ struct Runner::Impl {
   StereoRenderer renderer;
   std::unique_ptr<Controller> controller;
   std::unique_ptr<Tracker> tracker;
+  // The obstacle scan (robot.scan): at most one of the two; the latest scan goes to the controller.
+  std::unique_ptr<LaserScanner> laser;
+  std::unique_ptr<StereoDepthScanner> stereo_scan;
+  PlanarScan scan;
+  double next_scan_s = 0;
   std::vector<TargetTruth> truth_by_index;  // for the oracle, and to initialize any tracker
   int target = -1;
 
@@ -154,7 +167,8 @@ struct Runner::Impl {
       : egl(processEglContext()),
         world(spec.scene),
         renderer(world, spec.scene.camera),
-        controller(makeController(spec)) {
+        controller(makeController(spec)),
+        spec_rate_hz(spec.scene.robot.scan.rate_hz) {
     for (size_t i = 0; i < spec.scene.people.size(); ++i)
       if (spec.scene.people[i].target) target = static_cast<int>(i);
     if (target < 0) throw std::invalid_argument("scenario " + spec.name + " has no target person");
@@ -169,7 +183,29 @@ struct Runner::Impl {
                  : TargetTruth{};
     };
     tracker = options.make_tracker ? options.make_tracker(context) : makeTracker(spec.tracker.type, context);
+    const ScanConfig& scan_config = spec.scene.robot.scan;
+    if (scan_config.source == ScanSource::kLaser) laser = std::make_unique<LaserScanner>(world, scan_config);
+    if (scan_config.source == ScanSource::kStereo) {
+      DepthScanParams p;
+      p.band_min_m = scan_config.band_min_m;
+      p.band_max_m = scan_config.band_max_m;
+      p.range_min_m = scan_config.range_min_m;
+      p.range_max_m = scan_config.range_max_m;
+      stereo_scan = std::make_unique<StereoDepthScanner>(world.calibration(), p);
+    }
   }
+
+  // A new scan when one is due (every tick, or at robot.scan.rate_hz), of this tick's scene.
+  void updateScan(std::int64_t tick, double t_s, const Odometry& odom) {
+    if (!laser && !stereo_scan) return;
+    if (spec_rate_hz > 0) {
+      if (t_s < next_scan_s - 1e-9) return;
+      while (next_scan_s <= t_s + 1e-9) next_scan_s += 1.0 / spec_rate_hz;
+    }
+    if (laser) laser->scan(tick, odom, scan);
+    if (stereo_scan) stereo_scan->scan(frame, odom, scan);
+  }
+  double spec_rate_hz = 0;
 
   TargetEstimate runTracker() {
     const auto t_start = Clock::now();
@@ -297,7 +333,8 @@ bool Runner::sense() {
 
 TickView Runner::view() const {
   const Impl& s = *impl_;
-  return TickView{s.rec, s.frame, s.depth, s.depth_right, s.mask_left, s.mask_right, s.world};
+  const PlanarScan* scan = s.laser || s.stereo_scan ? &s.scan : nullptr;
+  return TickView{s.rec, s.frame, s.depth, s.depth_right, s.mask_left, s.mask_right, s.world, scan};
 }
 
 void Runner::act(const TickOverride& override) {
@@ -348,12 +385,16 @@ void Runner::act(const TickOverride& override) {
   times.tracker_wait_ms.push_back(msSince(t0));
 
   t0 = Clock::now();
+  s.updateScan(rec.index, rec.t_s, s.odom);
+  times.scan_ms.push_back(msSince(t0));
+
+  t0 = Clock::now();
   VelocityCommand command;
   if (override.command) {
     command = *override.command;
     rec.follower_mode = kExternalCommandMode;
   } else {
-    command = s.controller->step(target_R, s.odom, s.tick_s);
+    command = s.controller->step(target_R, s.odom, s.scan, s.tick_s);
     rec.follower_mode = s.controller->modeName();
   }
   world.setCommand(command.v_mps, command.omega_radps);

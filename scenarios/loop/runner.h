@@ -12,6 +12,7 @@
 
 #include "scenarios/spec/spec.h"
 #include "scenarios/loop/tick_record.h"
+#include "tracking/planar_scan.h"
 #include "tracking/tracker.h"
 #include "tracking/types.h"
 
@@ -55,6 +56,9 @@ struct TickView {
   const cv::Mat& mask_left;    // CV_16U person index + 1, 0 = background
   const cv::Mat& mask_right;   // empty unless an observer wants it
   const World& world;
+  // The controller's latest obstacle scan (robot.scan) at onTick; null without a scan source, and
+  // at onFrame the previous tick's.
+  const PlanarScan* scan = nullptr;
 };
 
 class RunObserver {
@@ -77,6 +81,7 @@ class RunObserver {
 // tracker_thread), so the loop waits only tracker_wait_ms for it after the labels are done.
 struct StageTimes {
   std::vector<double> physics_ms, render_ms, ground_truth_ms, tracker_ms, tracker_wait_ms, controller_ms, tick_ms;
+  std::vector<double> scan_ms;  // the obstacle scan (robot.scan), 0 without one
 };
 struct RunCost {
   StageTimes stages;

@@ -97,6 +97,67 @@ void readCamera(Reader& r, const YAML::Node& n, const std::string& path, CameraC
   });
 }
 
+// robot.scan: where the controller's obstacle scan comes from (sim/scene_config.h ScanConfig).
+void readScan(Reader& r, const YAML::Node& n, const std::string& path, ScanConfig& scan) {
+  if (!r.isMap(n, path)) return;
+  r.checkKeys(n, path, {"source", "beams", "fov_deg", "range_min", "range_max", "rate_hz", "noise_sigma", "height",
+                        "forward", "band"});
+  requiredKey(r, n, "source", path, [&](auto& v, auto k) {
+    if (auto t = r.string(v, k)) {
+      if (*t == "laser")
+        scan.source = ScanSource::kLaser;
+      else if (*t == "stereo")
+        scan.source = ScanSource::kStereo;
+      else
+        r.report(v, k, "unknown scan source '" + *t + "' (known: laser, stereo)");
+    }
+  });
+  // Keys of the laser alone, and of the stereo scan alone.
+  const bool laser = scan.source == ScanSource::kLaser, stereo = scan.source == ScanSource::kStereo;
+  for (const char* key : {"beams", "fov_deg", "noise_sigma", "height", "forward"})
+    if (stereo && n[key].IsDefined()) r.report(n[key], joinKey(path, key), "a setting of the laser (source: laser)");
+  if (laser && n["band"].IsDefined())
+    r.report(n["band"], joinKey(path, "band"), "a setting of the stereo scan (source: stereo)");
+  optionalKey(n, "beams", path, [&](auto& v, auto k) {
+    if (auto x = r.integer(v, k, {1, HUGE_VAL});
+        x && r.atMost(v, k, static_cast<double>(*x), kMaxScanBeams, "", "a beam every 0.1 degree"))
+      scan.beams = static_cast<int>(*x);
+  });
+  optionalKey(n, "fov_deg", path, [&](auto& v, auto k) {
+    if (auto x = r.number(v, k, {0, 360, true, false})) scan.fov_rad = *x * kDegToRad;
+  });
+  optionalKey(n, "range_min", path, [&](auto& v, auto k) { setIf(scan.range_min_m, r.number(v, k, kNonNegative)); });
+  optionalKey(n, "range_max", path, [&](auto& v, auto k) {
+    if (auto x = r.number(v, k, kPositive); x && r.atMost(v, k, *x, kMaxScanRangeM, "m", "beyond any indoor scanner"))
+      scan.range_max_m = *x;
+  });
+  optionalKey(n, "rate_hz", path, [&](auto& v, auto k) { setIf(scan.rate_hz, readRate(r, v, k)); });
+  optionalKey(n, "noise_sigma", path, [&](auto& v, auto k) {
+    if (auto x = r.number(v, k, kNonNegative); x && r.atMost(v, k, *x, kMaxScanNoiseM, "m", "noise beyond a metre is no scan"))
+      scan.noise_sigma_m = *x;
+  });
+  optionalKey(n, "height", path, [&](auto& v, auto k) {
+    if (auto x = r.number(v, k, kPositive); x && r.atMost(v, k, *x, kMaxScanHeightM, "m", "a base scanner below the robot's top"))
+      scan.height_m = *x;
+  });
+  optionalKey(n, "forward", path, [&](auto& v, auto k) {
+    if (auto x = r.number(v, k, {-kMaxScanHeightM, kMaxScanHeightM})) scan.forward_m = *x;
+  });
+  optionalKey(n, "band", path, [&](auto& v, auto k) {
+    if (auto xs = r.numbers(v, k, 2, "[min, max] m above the floor", {0, kMaxScanHeightM})) {
+      if ((*xs)[0] >= (*xs)[1])
+        r.report(v, k, fmt::format("min must be below max, got [{}, {}]", (*xs)[0], (*xs)[1]));
+      else
+        scan.band_min_m = (*xs)[0], scan.band_max_m = (*xs)[1];
+    }
+  });
+  if (scan.range_min_m >= scan.range_max_m) {
+    const YAML::Node at = n["range_min"].IsDefined() ? n["range_min"] : n;
+    r.report(at, joinKey(path, "range_min"),
+             fmt::format("must be below range_max ({} m), got {}", scan.range_max_m, scan.range_min_m));
+  }
+}
+
 // start_ok: false when a start is given that could not be read.
 void readRobot(Reader& r, const YAML::Node& n, const std::string& path, RobotConfig& robot,
                bool& has_max_speed, bool& start_ok) {
@@ -104,7 +165,8 @@ void readRobot(Reader& r, const YAML::Node& n, const std::string& path, RobotCon
     start_ok = false;
     return;
   }
-  r.checkKeys(n, path, {"start", "max_speed"});
+  r.checkKeys(n, path, {"start", "max_speed", "scan"});
+  optionalKey(n, "scan", path, [&](auto& v, auto k) { readScan(r, v, k, robot.scan); });
   optionalKey(n, "start", path, [&](auto& v, auto k) {
     auto xs = r.numbers(v, k, 3, "[x, y, yaw_deg]");
     start_ok = xs.has_value();
@@ -231,8 +293,18 @@ void readTracker(Reader& r, const YAML::Node& n, const std::string& path, Tracke
 
 // is_plugin: set for type: plugin (whose FollowerParams are then not validated as the Follower's).
 void readController(Reader& r, const YAML::Node& n, const std::string& path, FollowerParams& c,
-                    ControllerPluginSpec& plugin, bool& has_max_speed, bool& is_plugin) {
+                    ControllerPluginSpec& plugin, std::string& type_out, PathFollowerParams& planner,
+                    bool& has_max_speed, bool& is_plugin) {
   if (!r.isMap(n, path)) return;
+  // The path follower's planner keys (control/path_follower.h); ranges are its validate()'s.
+  const std::pair<std::string_view, double PathFollowerParams::*> planner_fields[] = {
+      {"clearance", &PathFollowerParams::clearance_m},
+      {"stop_margin", &PathFollowerParams::stop_margin_m},
+      {"horizon", &PathFollowerParams::horizon_s},
+      {"lookahead", &PathFollowerParams::lookahead_m},
+      {"crumb_spacing", &PathFollowerParams::crumb_spacing_m},
+      {"yield_distance", &PathFollowerParams::yield_distance_m},
+  };
   // YAML key -> FollowerParams field; ranges beyond "a number" are FollowerParams::validate()'s.
   const std::pair<std::string_view, double FollowerParams::*> fields[] = {
       {"follow_distance", &FollowerParams::follow_distance_m},
@@ -252,15 +324,28 @@ void readController(Reader& r, const YAML::Node& n, const std::string& path, Fol
   };
   r.checkKeys(n, path, {"type", "library", "params", "follow_distance", "max_speed", "max_reverse", "max_accel",
                         "max_omega", "max_alpha", "safety_distance", "slow_distance", "stop_short", "distance_gain",
-                        "heading_gain", "lost_timeout", "search_turn_rate", "last_seen_stop"});
+                        "heading_gain", "lost_timeout", "search_turn_rate", "last_seen_stop", "clearance",
+                        "stop_margin", "horizon", "lookahead", "crumb_spacing", "yield_distance"});
   optionalKey(n, "type", path, [&](auto& v, auto k) {
     if (auto type = r.string(v, k)) {
       if (*type == "plugin")
         is_plugin = true;
-      else if (*type != "follower")
-        r.report(v, k, "unknown controller '" + *type + "' (known: follower, plugin)");
+      else if (*type == "follower" || *type == "path_follower")
+        type_out = *type;
+      else
+        r.report(v, k, "unknown controller '" + *type + "' (known: follower, path_follower, plugin)");
     }
   });
+  for (const auto& field : planner_fields) {  // no structured bindings: clang 14 cannot capture them
+    const auto& name = field.first;
+    const auto member = field.second;
+    optionalKey(n, name, path, [&](auto& v, auto k) {
+      if (type_out != "path_follower")
+        r.report(v, k, "a setting of the path follower (type: path_follower)");
+      else if (auto x = r.number(v, k))
+        planner.*member = *x;
+    });
+  }
   if (is_plugin)
     plugin.library = readPluginKeys(r, n, path, openControllerPlugin, plugin.params_json);
   else
@@ -1036,7 +1121,8 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
   });
   optionalKey(root, "tracker", "", [&](auto& v, auto k) { readTracker(r, v, k, spec.tracker); });
   optionalKey(root, "controller", "", [&](auto& v, auto k) {
-    readController(r, v, k, spec.controller, spec.controller_plugin, controller_max_speed, controller_plugin);
+    readController(r, v, k, spec.controller, spec.controller_plugin, spec.controller_type, spec.path_follower,
+                   controller_max_speed, controller_plugin);
   });
   if (robot_max_speed && !controller_max_speed)
     spec.controller.max_speed_mps = spec.scene.robot.max_speed_mps;
@@ -1044,7 +1130,11 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
     const YAML::Node c = root["controller"];
     const bool has = c.IsDefined();
     std::vector<std::string> problems;
-    if (!controller_plugin) {
+    if (spec.controller_type == "path_follower") {
+      PathFollowerParams p = spec.path_follower;
+      p.follower = spec.controller;
+      problems = p.validate();
+    } else if (!controller_plugin) {
       problems = spec.controller.validate();
     } else {
       // What a plugin is told; the rest of FollowerParams is the Follower's alone.

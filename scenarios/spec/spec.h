@@ -11,16 +11,25 @@
 //   camera: {width, height: int px in [1, 4096]; fovy_deg in (0, 180); baseline, mount_height: m > 0;
 //            pitch_deg in [-60, 60] (optical axis below the horizontal; 0);
 //            rate_hz in (0, 500]; latency_ms in [0, 1000]; shadows: bool; antialias: int samples in [0, 16]}
-//   robot: {start: [x, y, yaw_deg], max_speed: m/s > 0}
+//   robot: {start: [x, y, yaw_deg], max_speed: m/s > 0,
+//           scan: {source: laser|stereo (required), range_min: m >= 0 (0.05), range_max: m in (0, 100] (10),
+//                  rate_hz: in (0, 500] (every camera tick; at most the camera's rate counts),
+//                  laser only: beams: int in [1, 3600] (360), fov_deg: in (0, 360] (360),
+//                              noise_sigma: m in [0, 1] (0.01), height: m in (0, 3] (0.27), forward: m (0.2),
+//                  stereo only: band: [min, max] m above the floor in [0, 3] ([0.1, 1.8])}}
+//     Optional; no scan by default. The controller's obstacle scan (tracking/planar_scan.h): a
+//     planar laser on the robot (sim/laser_scanner.h), or the stereo depth per image column
+//     (tracking/depth_scan.h). range_min must be below range_max.
 //   tracker: {type: stereo|oracle|kcf|csrt|mil|boosting|plugin (or any registered tracker),
 //             oracle: {box_noise_px, range_noise_frac, latency_frames, dropout_prob,
 //                      dropout_frames, min_visible_fraction},
 //             library: path (required with, and only with, type: plugin), params: {map}}
-//   controller: {type: follower|plugin (follower),
+//   controller: {type: follower|path_follower|plugin (follower),
 //                follow_distance, max_speed, max_reverse, max_accel, max_omega (rad/s),
 //                max_alpha (rad/s^2), safety_distance, slow_distance, stop_short, distance_gain,
 //                heading_gain, lost_timeout, search_turn_rate (rad/s), last_seen_stop}
-//                -> FollowerParams
+//                -> FollowerParams; with type: path_follower also clearance, stop_margin (m), horizon (s),
+//                lookahead, crumb_spacing, yield_distance (m) -> PathFollowerParams (control/path_follower.h)
 //               | {type: plugin, library: path (required), params: {map}, follow_distance, max_speed}
 //     Plugins (tracking/tracker_plugin.h, control/controller_plugin.h): a relative library path is
 //     relative to the scenario file's folder; the library is opened and checked at load (missing,
@@ -101,6 +110,7 @@
 #include <vector>
 
 #include "control/follower.h"
+#include "control/path_follower.h"
 #include "sim/scene_config.h"
 #include "tracking/tracker.h"
 
@@ -134,6 +144,12 @@ inline constexpr std::size_t kMaxSweepRuns = 256;
 // 15 Hz.
 inline constexpr std::int64_t kMaxDatasetFrames = 3600 * 15 + 1;
 inline constexpr std::uintmax_t kMaxScenarioFileBytes = 16 << 20;
+// robot.scan: at most a beam every 0.1 degree all round; ranges, noise and mount heights within an
+// indoor scene (the laser casts every beam at every scan: beams are its cost).
+inline constexpr double kMaxScanBeams = 3600;
+inline constexpr double kMaxScanRangeM = 100;
+inline constexpr double kMaxScanNoiseM = 1;
+inline constexpr double kMaxScanHeightM = 3;  // the worlds' ceilings
 
 // Camera ticks of a run of duration_s at rate_hz (the Runner's count: t = 0, 1/rate, ...).
 std::int64_t cameraTickCount(double duration_s, double rate_hz);
@@ -218,6 +234,11 @@ struct ScenarioSpec {
   // and max_speed_mps count, and are told to the plugin.
   FollowerParams controller;
   ControllerPluginSpec controller_plugin;
+  // controller.type: "follower" (the default) or "path_follower" (a plugin: controller_plugin).
+  std::string controller_type = "follower";
+  // The path follower's planner settings; its `follower` part is `controller` above (the Runner
+  // copies it in).
+  PathFollowerParams path_follower;
   Expectations expect;
   GeneratedFrom generated;
   // The file's sweep: block, empty without one. Kept in every expanded variant too, so a tool

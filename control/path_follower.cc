@@ -1,0 +1,423 @@
+#include "control/path_follower.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace followsim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kVelocityWindow_s = 1.0;   // target velocity: line fit over this much history
+constexpr double kMinVelocitySpan_s = 0.3;
+constexpr std::size_t kMaxSamples = 64;
+constexpr std::size_t kMaxCrumbs = 4000;    // 800 m of path at the default spacing
+constexpr double kStandingSpeed_mps = 0.2;
+constexpr double kArriveTolerance_m = 0.05;
+constexpr double kHeadingTolerance_rad = 0.1;
+constexpr double kCreepSpeed_mps = 0.15;
+constexpr double kArcStep_s = 0.05;         // footprint poses along a candidate arc
+constexpr double kHistorySpan_s = 1.5;      // scan history kept for the moving test
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+double wrapAngle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+Eigen::Matrix2d rotation(double yaw_rad) { return Eigen::Rotation2Dd(yaw_rad).toRotationMatrix(); }
+
+// A point of the robot frame at odometry pose `then`, in the robot frame at `now`.
+Eigen::Vector2d moveWithOdometry(const Eigen::Vector2d& p, const Odometry& then, const Odometry& now) {
+  const Eigen::Vector2d p_O = Eigen::Vector2d(then.x_m, then.y_m) + rotation(then.yaw_rad) * p;
+  return rotation(-now.yaw_rad) * (p_O - Eigen::Vector2d(now.x_m, now.y_m));
+}
+
+double pathLength(const std::vector<Eigen::Vector2d>& path) {
+  double l = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) l += (path[i] - path[i - 1]).norm();
+  return l;
+}
+
+// The point `ahead_m` along the path from its start (its end when the path is shorter).
+Eigen::Vector2d alongPath(const std::vector<Eigen::Vector2d>& path, double ahead_m) {
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double seg = (path[i] - path[i - 1]).norm();
+    if (seg >= ahead_m && seg > 0) return path[i - 1] + (path[i] - path[i - 1]) * (ahead_m / seg);
+    ahead_m -= seg;
+  }
+  return path.back();
+}
+
+// Distance from p to the polyline.
+double distanceToPath(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
+  double best = kInf;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i - 1], ab = path[i] - a;
+    const double l2 = ab.squaredNorm();
+    const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  if (path.size() == 1) best = (path[0] - p).norm();
+  return best;
+}
+
+}  // namespace
+
+std::vector<std::string> PathFollowerParams::validate() const {
+  std::vector<std::string> problems = follower.validate();
+  auto positive = [&](double x, const char* name) {
+    if (!(x > 0) || !std::isfinite(x)) problems.push_back(std::string(name) + " must be positive (got " + num(x) + ")");
+  };
+  auto nonNegative = [&](double x, const char* name) {
+    if (!(x >= 0) || !std::isfinite(x)) problems.push_back(std::string(name) + " must be >= 0 (got " + num(x) + ")");
+  };
+  positive(half_length_m, "half_length_m");
+  positive(half_width_m, "half_width_m");
+  nonNegative(clearance_m, "clearance_m");
+  nonNegative(stop_margin_m, "stop_margin_m");
+  positive(horizon_s, "horizon_s");
+  positive(crumb_spacing_m, "crumb_spacing_m");
+  positive(crumb_reached_m, "crumb_reached_m");
+  positive(lookahead_m, "lookahead_m");
+  nonNegative(target_mask_m, "target_mask_m");
+  nonNegative(path_corridor_m, "path_corridor_m");
+  nonNegative(yield_distance_m, "yield_distance_m");
+  positive(moving_window_s, "moving_window_s");
+  positive(moving_tolerance_m, "moving_tolerance_m");
+  positive(clearance_reward_m, "clearance_reward_m");
+  if (horizon_s > 10) problems.push_back("horizon_s must be at most 10 (got " + num(horizon_s) + ")");
+  if (moving_window_s > 1) problems.push_back("moving_window_s must be at most 1 (got " + num(moving_window_s) + ")");
+  if (v_samples < 2 || v_samples > 50) problems.push_back("v_samples must be in [2, 50] (got " + num(v_samples) + ")");
+  if (omega_samples < 3 || omega_samples > 100)
+    problems.push_back("omega_samples must be in [3, 100] (got " + num(omega_samples) + ")");
+  return problems;
+}
+
+PathFollower::PathFollower(const PathFollowerParams& params) : params_(params) {
+  const auto problems = params_.validate();
+  if (!problems.empty()) {
+    std::string msg = "invalid path follower parameters:";
+    for (const auto& p : problems) msg += "\n  " + p;
+    throw std::invalid_argument(msg);
+  }
+  recent_.reserve(kMaxSamples);
+}
+
+std::string PathFollower::modeName() const {
+  switch (mode_) {
+    case Mode::kFollowing: return "following";
+    case Mode::kYielding: return "yielding";
+    case Mode::kBlocked: return "blocked";
+    case Mode::kGoingToLastSeen: return "going_to_last_seen";
+    case Mode::kTurningToHeading: return "turning_to_heading";
+    case Mode::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
+VelocityCommand PathFollower::doStep(const TargetInRobot& target, const Odometry& odom, double dt_s) {
+  return doStepWithScan(target, odom, PlanarScan{}, dt_s);
+}
+
+void PathFollower::remember(const Eigen::Vector2d& p_OT) {
+  has_last_seen_ = true;
+  last_seen_p_OT_ = p_OT;
+  if (crumbs_.empty() || (p_OT - crumbs_.back()).norm() >= params_.crumb_spacing_m) crumbs_.push_back(p_OT);
+  if (crumbs_.size() > kMaxCrumbs) crumbs_.pop_front();
+
+  const auto stale = std::find_if(recent_.begin(), recent_.end(),
+                                  [&](const Sample& s) { return s.t_s >= t_s_ - kVelocityWindow_s; });
+  recent_.erase(recent_.begin(), stale);
+  if (recent_.size() >= kMaxSamples) recent_.erase(recent_.begin());
+  recent_.push_back({t_s_, p_OT});
+  // Least-squares line through the window, as the Follower's.
+  has_v_OT_ = false;
+  if (recent_.size() < 3 || recent_.back().t_s - recent_.front().t_s < kMinVelocitySpan_s) return;
+  double t_mean = 0;
+  Eigen::Vector2d p_mean = Eigen::Vector2d::Zero();
+  for (const auto& s : recent_) {
+    t_mean += s.t_s;
+    p_mean += s.p_OT;
+  }
+  t_mean /= recent_.size();
+  p_mean /= recent_.size();
+  double stt = 0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& s : recent_) {
+    stt += (s.t_s - t_mean) * (s.t_s - t_mean);
+    stp += (s.t_s - t_mean) * (s.p_OT - p_mean);
+  }
+  v_OT_ = stp / stt;
+  has_v_OT_ = true;
+}
+
+void PathFollower::prune(const Eigen::Vector2d& p_OR) {
+  // The newest crumb the robot has reached, and everything before it, are behind it.
+  std::size_t reached = 0;
+  for (std::size_t i = 0; i < crumbs_.size(); ++i)
+    if ((crumbs_[i] - p_OR).norm() < params_.crumb_reached_m) reached = i + 1;
+  crumbs_.erase(crumbs_.begin(), crumbs_.begin() + static_cast<std::ptrdiff_t>(reached));
+}
+
+std::vector<Eigen::Vector2d> PathFollower::path(const Eigen::Vector2d& p_OR, const Eigen::Vector2d& goal_O) const {
+  std::vector<Eigen::Vector2d> p{p_OR};
+  for (const auto& c : crumbs_) p.push_back(c);
+  p.push_back(goal_O);
+  return p;
+}
+
+VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
+                                     const Eigen::Vector2d& p_RT) const {
+  const FollowerParams& f = params_.follower;
+  const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
+  const Eigen::Vector2d carrot_R = rotation(-odom.yaw_rad) * (alongPath(path_O, params_.lookahead_m) - p_OR);
+  const double bearing = carrot_R.norm() > 1e-6 ? std::atan2(carrot_R.y(), carrot_R.x()) : 0.0;
+  const double along = pathLength(path_O);
+  VelocityCommand c;
+  if (following) {
+    const double d = p_RT.norm();
+    const Eigen::Vector2d u_R = d > 1e-6 ? Eigen::Vector2d(p_RT / d) : Eigen::Vector2d(1, 0);
+    const Eigen::Vector2d v_RT =
+        has_v_OT_ ? Eigen::Vector2d(rotation(-odom.yaw_rad) * v_OT_) : Eigen::Vector2d::Zero();
+    // The target's speed along its own path, as the Follower's feedforward away from the robot.
+    const double away = along > d + 0.3 ? v_RT.norm() : v_RT.dot(u_R);
+    c.v_mps = std::clamp(away + f.distance_gain * (along - f.follow_distance_m), -f.max_reverse_mps, f.max_speed_mps);
+    const double stop_at_m = std::max(f.slow_distance_m, f.follow_distance_m - f.stop_short_m);
+    const double braking = std::sqrt(2 * f.max_accel_mps2 * std::max(0.0, along - stop_at_m));
+    const double s = f.safety_distance_m, slow = f.slow_distance_m;
+    const double ramp = slow > s ? std::clamp((d - s) / (slow - s), 0.0, 1.0) : (d > s ? 1 : 0);
+    if (c.v_mps > 0) c.v_mps = std::min({c.v_mps, braking, f.max_speed_mps * ramp});
+    const double sideways = along > d + 0.3 || d < 1e-6 ? 0.0 : (u_R.x() * v_RT.y() - u_R.y() * v_RT.x()) / d;
+    c.omega_radps = f.heading_gain * bearing + sideways;
+  } else {
+    const double left = along - f.last_seen_stop_m;
+    c.v_mps = std::min({f.max_speed_mps, f.distance_gain * left, std::sqrt(2 * f.max_accel_mps2 * std::max(0.0, left))});
+    c.v_mps = std::max(c.v_mps, std::min(kCreepSpeed_mps, f.max_speed_mps));
+    c.omega_radps = f.heading_gain * bearing;
+  }
+  c.v_mps *= std::max(0.0, std::cos(bearing));
+  return c;
+}
+
+void PathFollower::readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R) {
+  points_R_.clear();
+  moving_.clear();
+  if (scan.empty()) return;
+  const bool fresh = scan.stamp_s != last_scan_stamp_s_;
+  last_scan_stamp_s_ = scan.stamp_s;
+  // The older scan to compare with: the newest at least moving_window_s older than this one.
+  const OldScan* older = nullptr;
+  for (const auto& h : history_)
+    if (h.stamp_s <= scan.stamp_s - params_.moving_window_s + 1e-9) older = &h;
+  OldScan now{scan.stamp_s, {}};
+  const Eigen::Matrix2d R_OS = rotation(scan.odom.yaw_rad);
+  const Eigen::Vector2d p_OS(scan.odom.x_m, scan.odom.y_m);
+  const double tol2 = params_.moving_tolerance_m * params_.moving_tolerance_m;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    if (!scan.hit(i)) continue;
+    const Eigen::Vector2d p_then = scan.point_R(i);
+    const Eigen::Vector2d p_O = p_OS + R_OS * p_then;
+    if (fresh) now.points_O.push_back(p_O);
+    const Eigen::Vector2d p_R = moveWithOdometry(p_then, scan.odom, odom);
+    if (target_R && (p_R - *target_R).norm() < params_.target_mask_m) continue;
+    bool moves = false;
+    if (older && p_R.norm() < params_.yield_distance_m + params_.half_length_m) {
+      moves = true;
+      for (const auto& q : older->points_O)
+        if ((q - p_O).squaredNorm() <= tol2) {
+          moves = false;
+          break;
+        }
+    }
+    points_R_.push_back(p_R);
+    moving_.push_back(moves);
+  }
+  if (fresh) {
+    history_.push_back(std::move(now));
+    while (!history_.empty() && history_.front().stamp_s < scan.stamp_s - kHistorySpan_s) history_.pop_front();
+  }
+}
+
+double PathFollower::timeToTouch(double v, double omega, double clearance_m) const {
+  const double hl = params_.half_length_m + clearance_m, hw = params_.half_width_m + clearance_m;
+  const double reach2 = hl * hl + hw * hw;
+  const int steps = static_cast<int>(std::ceil(params_.horizon_s / kArcStep_s));
+  double x = 0, y = 0, th = 0;
+  for (int k = 0; k <= steps; ++k) {
+    const double c = std::cos(th), s = std::sin(th);
+    for (const auto& p : points_R_) {
+      const double dx = p.x() - x, dy = p.y() - y;
+      if (dx * dx + dy * dy > reach2) continue;
+      const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+      if (std::abs(lx) <= hl && std::abs(ly) <= hw) return k * kArcStep_s;
+    }
+    // Exact arc (or straight line) to the next pose.
+    if (std::abs(omega) < 1e-6) {
+      x += v * kArcStep_s * c;
+      y += v * kArcStep_s * s;
+    } else {
+      const double th1 = th + omega * kArcStep_s;
+      x += v / omega * (std::sin(th1) - s);
+      y -= v / omega * (std::cos(th1) - c);
+      th = th1;
+    }
+  }
+  return kInf;
+}
+
+bool PathFollower::canStopBefore(double v, double omega, double t_touch) const {
+  if (t_touch == kInf) return true;
+  const FollowerParams& f = params_.follower;
+  const double av = std::abs(v), aw = std::abs(omega);
+  if (av < 1e-9 && aw < 1e-9) return t_touch > 0;
+  // Braking at max_accel (max_alpha) from v (omega) covers v^2 / 2a (omega^2 / 2 alpha): it must end
+  // short of the touch, with stop_margin_m to spare.
+  // The touch lies between the last clear pose and the first touching one: count from the clear one.
+  const double t_clear = std::max(0.0, t_touch - kArcStep_s);
+  const bool v_ok = av < 1e-9 || av * av <= 2 * f.max_accel_mps2 * (av * t_clear - params_.stop_margin_m);
+  const bool w_ok = aw < 1e-9 || aw * aw <= 2 * f.max_alpha_radps2 * aw * t_clear;
+  return v_ok && w_ok;
+}
+
+double PathFollower::clearanceAlong(double v, double omega) const {
+  // The nearest return to the footprint's centre line over the first second, less the half width.
+  double best = params_.clearance_reward_m;
+  const double t_end = std::min(1.0, params_.horizon_s);
+  for (double t = 0; t <= t_end + 1e-9; t += 0.25) {
+    double x, y;
+    if (std::abs(omega) < 1e-6) {
+      x = v * t;
+      y = 0;
+    } else {
+      x = v / omega * std::sin(omega * t);
+      y = v / omega * (1 - std::cos(omega * t));
+    }
+    for (const auto& p : points_R_) {
+      const double d = std::hypot(p.x() - x, p.y() - y) - params_.half_width_m;
+      best = std::min(best, std::max(0.0, d));
+    }
+  }
+  return best;
+}
+
+VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s) {
+  const FollowerParams& f = params_.follower;
+  const double dv = f.max_accel_mps2 * dt_s, dw = f.max_alpha_radps2 * dt_s;
+  const double v_lo = std::max(-f.max_reverse_mps, last_cmd_.v_mps - dv), v_hi = std::min(f.max_speed_mps, last_cmd_.v_mps + dv);
+  const double w_lo = std::max(-f.max_omega_radps, last_cmd_.omega_radps - dw),
+               w_hi = std::min(f.max_omega_radps, last_cmd_.omega_radps + dw);
+  // The law's own command within the window (what the plain limits would give), then the window's grid.
+  const VelocityCommand own{std::clamp(preferred.v_mps, v_lo, std::max(v_lo, v_hi)),
+                            std::clamp(preferred.omega_radps, w_lo, std::max(w_lo, w_hi))};
+  if (points_R_.empty()) return own;
+  std::vector<VelocityCommand> candidates{own};
+  const double v_top = std::min(v_hi, std::max(v_lo, preferred.v_mps));  // never faster than the law
+  for (int i = 0; i < params_.v_samples; ++i) {
+    const double v = v_lo + (v_top - v_lo) * i / (params_.v_samples - 1);
+    for (int j = 0; j < params_.omega_samples; ++j)
+      candidates.push_back({v, w_lo + (w_hi - w_lo) * j / (params_.omega_samples - 1)});
+  }
+  // With the grown footprint first; when nothing keeps that clear (the robot is already nearer
+  // than clearance_m to something), with the bare one, so that it can still get away.
+  for (const double clearance : {params_.clearance_m, 0.0}) {
+    double best_score = -kInf;
+    bool found = false;
+    VelocityCommand best{0, 0};
+    for (const auto& c : candidates) {
+      if (!canStopBefore(c.v_mps, c.omega_radps, timeToTouch(c.v_mps, c.omega_radps, clearance))) continue;
+      const double score = -std::abs(c.v_mps - preferred.v_mps) / f.max_speed_mps -
+                           std::abs(c.omega_radps - preferred.omega_radps) / f.max_omega_radps +
+                           0.5 * clearanceAlong(c.v_mps, c.omega_radps) / params_.clearance_reward_m;
+      if (score > best_score) {
+        best_score = score;
+        best = c;
+        found = true;
+      }
+    }
+    if (found) return best;
+    if (params_.clearance_m == 0) break;
+  }
+  mode_ = Mode::kBlocked;
+  return {std::clamp(0.0, v_lo, std::max(v_lo, v_hi)), 0};
+}
+
+VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const Odometry& odom, const PlanarScan& scan,
+                                             double dt_s) {
+  const FollowerParams& f = params_.follower;
+  t_s_ += dt_s;
+  const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
+  const bool usable = target.has_position && (target.seen || target.state == TrackState::kTracking) &&
+                      target.p_RT.allFinite();
+  if (usable) remember(p_OR + rotation(odom.yaw_rad) * target.p_RT);
+  prune(p_OR);
+  readScan(scan, odom, usable ? &target.p_RT : nullptr);
+
+  VelocityCommand preferred;
+  std::vector<Eigen::Vector2d> path_O;
+  if (usable) {
+    behaviour_ = Mode::kFollowing;
+    path_O = path(p_OR, last_seen_p_OT_);
+    preferred = wanted(path_O, odom, true, target.p_RT);
+  } else if (!has_last_seen_) {
+    behaviour_ = Mode::kStopped;
+  } else {
+    // Just lost (following, yielding or blocked until now): go where it was last seen.
+    if (behaviour_ == Mode::kFollowing) {
+      behaviour_ = Mode::kGoingToLastSeen;
+      lost_at_s_ = t_s_;
+      const Eigen::Vector2d r = last_seen_p_OT_ - p_OR;
+      heading_goal_rad_ = has_v_OT_ && v_OT_.norm() >= kStandingSpeed_mps ? std::atan2(v_OT_.y(), v_OT_.x())
+                                                                            : std::atan2(r.y(), r.x());
+    }
+    if (behaviour_ != Mode::kStopped && t_s_ - lost_at_s_ >= f.lost_timeout_s - 1e-9) behaviour_ = Mode::kStopped;
+    if (behaviour_ == Mode::kGoingToLastSeen) {
+      path_O = path(p_OR, last_seen_p_OT_);
+      if (pathLength(path_O) <= f.last_seen_stop_m + kArriveTolerance_m)
+        behaviour_ = Mode::kTurningToHeading;
+      else
+        preferred = wanted(path_O, odom, false, Eigen::Vector2d::Zero());
+    }
+    if (behaviour_ == Mode::kTurningToHeading) {
+      const double e = wrapAngle(heading_goal_rad_ - odom.yaw_rad);
+      preferred = {0, std::abs(e) > kHeadingTolerance_rad ? f.heading_gain * e : 0.0};
+    }
+  }
+
+  mode_ = behaviour_;  // yielding or blocked below say so for this step only
+  // Someone walking in the way: no forward motion until they have passed.
+  if (preferred.v_mps > 0 && path_O.size() >= 2) {
+    const Eigen::Matrix2d R_OR = rotation(odom.yaw_rad);
+    for (std::size_t i = 0; i < points_R_.size(); ++i) {
+      if (!moving_[i] || points_R_[i].x() <= 0 || points_R_[i].norm() > params_.yield_distance_m) continue;
+      if (distanceToPath(path_O, p_OR + R_OR * points_R_[i]) > params_.path_corridor_m) continue;
+      preferred.v_mps = 0;
+      mode_ = Mode::kYielding;
+      break;
+    }
+  }
+
+  VelocityCommand cmd = plan(preferred, dt_s);
+  // The hard stop: whatever was chosen, no forward motion onto a return within braking distance.
+  if (cmd.v_mps > 0 && !points_R_.empty() && !canStopBefore(cmd.v_mps, 0, timeToTouch(cmd.v_mps, cmd.omega_radps, 0))) {
+    cmd.v_mps = 0;
+    if (!canStopBefore(0, cmd.omega_radps, timeToTouch(0, cmd.omega_radps, 0))) cmd.omega_radps = 0;
+    mode_ = Mode::kBlocked;
+  }
+  // Near a seen target the distance cap wins over the acceleration limit, as in the Follower.
+  if (usable) {
+    const double s = f.safety_distance_m, slow = f.slow_distance_m, d = target.p_RT.norm();
+    const double ramp = slow > s ? std::clamp((d - s) / (slow - s), 0.0, 1.0) : (d > s ? 1 : 0);
+    cmd.v_mps = std::min(cmd.v_mps, f.max_speed_mps * ramp);
+  }
+  last_cmd_ = cmd;
+  return cmd;
+}
+
+}  // namespace followsim

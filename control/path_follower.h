@@ -1,0 +1,132 @@
+#pragma once
+// A follower that gets round things (`controller: {type: path_follower}`): it follows the path the
+// target walked, not the straight line to it, with a dynamic window local planner over the
+// obstacle scan (tracking/planar_scan.h), slows for and yields to people in its way, and never
+// drives into what the scan sees.
+//
+// - Breadcrumbs: the target's seen positions in the odometry frame, one every crumb_spacing_m;
+//   crumbs the robot has come within crumb_reached_m of are dropped, with every older one. The
+//   path runs robot -> crumbs -> target (or, once the target is lost, the last place it was seen).
+// - Speed: the Follower's distance law (control/follower.h) on the distance along the path, so a
+//   target that has turned a corner is not "near" through the wall: (target speed) +
+//   distance_gain * (path length - follow_distance_m), capped to brake to a stop at stop_short_m
+//   inside follow_distance_m, and by the Follower's ramp on the straight distance to the target.
+//   Heading: heading_gain * bearing of the carrot, the point lookahead_m along the path.
+// - Local planner (dynamic window approach, Fox, Burgard & Thrun 1997): the (v, omega) pairs
+//   reachable within one step under the acceleration limits, each held for horizon_s, are tested
+//   against the scan with the robot's rectangular footprint grown by clearance_m; a pair is
+//   admissible when the robot could still brake to a stop before its arc first touches a return.
+//   Of those, it takes the one nearest the speed and heading law's own command, less a reward
+//   for clearance below clearance_reward_m. None admissible: stop.
+// - People: returns within target_mask_m of the target's estimate are the target (the distance
+//   law keeps off it). A return within path_corridor_m of the path ahead and nearer than
+//   yield_distance_m that was not there moving_window_s earlier (by more than moving_tolerance_m,
+//   in the odometry frame) is someone walking in the way: the robot yields (no forward motion)
+//   until it has gone. Standing people are obstacles like any other.
+// - Hard stop: whatever was chosen, forward motion is zeroed (even against max_accel) when its
+//   arc touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
+// - Target lost: it drives along the path to last_seen_stop_m short of where the target was last
+//   seen, turns towards where it was walking, and stops after lost_timeout_s. Never seen: stopped.
+// Without a scan (an empty one) it is a path follower with no obstacle avoidance.
+
+#include <Eigen/Core>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "control/controller.h"
+#include "control/follower.h"
+
+namespace followsim {
+
+struct PathFollowerParams {
+  FollowerParams follower;          // distance law, limits, lost-target timing (control/follower.h)
+  double half_length_m = 0.29;      // footprint: models/robot.xml's bumpers are 0.57 m long,
+  double half_width_m = 0.21;       // its wheels 0.41 m across, centred on the base origin
+  double clearance_m = 0.05;        // an arc "touches" a return nearer the footprint than this
+  double stop_margin_m = 0.05;      // hard stop: braking distance plus this
+  double horizon_s = 2.0;           // each candidate command is held this long
+  double crumb_spacing_m = 0.2;
+  double crumb_reached_m = 0.45;
+  double lookahead_m = 0.8;
+  double target_mask_m = 0.45;      // scan returns this near the target's estimate are the target
+  double path_corridor_m = 0.6;     // returns this near the path ahead are in the robot's way
+  double yield_distance_m = 2.0;    // someone walking in the way nearer than this: yield
+  double moving_window_s = 0.4;     // a return is compared with the scan this much older
+  double moving_tolerance_m = 0.15; // farther than this from every older return: moving
+  double clearance_reward_m = 0.5;  // clearance beyond this earns nothing more
+  int v_samples = 5;                // speeds sampled across the dynamic window
+  int omega_samples = 11;           // yaw rates sampled across it
+
+  std::vector<std::string> validate() const;
+};
+
+class PathFollower : public Controller {
+ public:
+  enum class Mode { kFollowing, kYielding, kBlocked, kGoingToLastSeen, kTurningToHeading, kStopped };
+
+  // Throws std::invalid_argument listing every problem when params.validate() is not empty.
+  explicit PathFollower(const PathFollowerParams& params);
+
+  std::string name() const override { return "path_follower"; }
+  // following, yielding (someone walking in the way), blocked (no admissible arc, or a hard
+  // stop), going_to_last_seen, turning_to_heading, stopped.
+  std::string modeName() const override;
+  Mode mode() const { return mode_; }
+  // The breadcrumbs, odometry frame, oldest first.
+  const std::deque<Eigen::Vector2d>& crumbs() const { return crumbs_; }
+  const PathFollowerParams& params() const { return params_; }
+
+ protected:
+  VelocityCommand doStep(const TargetInRobot& target, const Odometry& odom, double dt_s) override;
+  VelocityCommand doStepWithScan(const TargetInRobot& target, const Odometry& odom, const PlanarScan& scan,
+                                 double dt_s) override;
+
+ private:
+  struct Sample {
+    double t_s;
+    Eigen::Vector2d p_OT;
+  };
+  struct OldScan {
+    double stamp_s;
+    std::vector<Eigen::Vector2d> points_O;
+  };
+
+  void remember(const Eigen::Vector2d& p_OT);
+  void prune(const Eigen::Vector2d& p_OR);
+  // The path from the robot, odometry frame: the robot, the crumbs, the goal.
+  std::vector<Eigen::Vector2d> path(const Eigen::Vector2d& p_OR, const Eigen::Vector2d& goal_O) const;
+  // What the speed and heading law asks for (before the planner and the limits).
+  VelocityCommand wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
+                         const Eigen::Vector2d& p_RT) const;
+  // The obstacle returns in the robot frame now; marks which move; updates the scan history.
+  void readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R);
+  // Time (s) the robot holds (v, omega) before its footprint grown by clearance_m touches a return;
+  // 0 when it touches now, infinity when not within horizon_s.
+  double timeToTouch(double v, double omega, double clearance_m) const;
+  // Whether braking from (v, omega) at the limits ends before a touch at t_touch, stop_margin_m short.
+  bool canStopBefore(double v, double omega, double t_touch) const;
+  double clearanceAlong(double v, double omega) const;
+  VelocityCommand plan(const VelocityCommand& preferred, double dt_s);
+
+  PathFollowerParams params_;
+  Mode behaviour_ = Mode::kStopped;  // following, going_to_last_seen, turning_to_heading, stopped
+  Mode mode_ = Mode::kStopped;       // behaviour_, or yielding / blocked this step
+  double t_s_ = 0;
+  VelocityCommand last_cmd_;
+  std::deque<Eigen::Vector2d> crumbs_;
+  std::vector<Sample> recent_;
+  bool has_last_seen_ = false;
+  Eigen::Vector2d last_seen_p_OT_{0, 0};
+  Eigen::Vector2d v_OT_{0, 0};
+  bool has_v_OT_ = false;
+  double lost_at_s_ = 0;
+  double heading_goal_rad_ = 0;
+  // This step's scan returns, robot frame, and whether each is someone moving.
+  std::vector<Eigen::Vector2d> points_R_;
+  std::vector<char> moving_;
+  std::deque<OldScan> history_;
+  double last_scan_stamp_s_ = -1;
+};
+
+}  // namespace followsim
