@@ -23,6 +23,8 @@ constexpr double kHeadingTolerance_rad = 0.1;
 constexpr double kCreepSpeed_mps = 0.15;
 constexpr double kArcStep_s = 0.05;         // footprint poses along a candidate arc
 constexpr double kHistorySpan_s = 1.5;      // scan history kept for the moving test
+constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as it walked this long
+constexpr double kLostMaskGrowth_mps = 0.3; // and grows this fast, as where it is grows uncertain
 
 std::string num(double x) {
   std::ostringstream s;
@@ -129,6 +131,7 @@ VelocityCommand PathFollower::doStep(const TargetInRobot& target, const Odometry
 void PathFollower::remember(const Eigen::Vector2d& p_OT) {
   has_last_seen_ = true;
   last_seen_p_OT_ = p_OT;
+  last_seen_s_ = t_s_;
   if (crumbs_.empty() || (p_OT - crumbs_.back()).norm() >= params_.crumb_spacing_m) crumbs_.push_back(p_OT);
   if (crumbs_.size() > kMaxCrumbs) crumbs_.pop_front();
 
@@ -206,41 +209,55 @@ VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O,
   return c;
 }
 
-void PathFollower::readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R) {
+// Whether the older scan saw through p_O (odometry frame): its beams towards p_O, and those either
+// side, reached beyond it by more than tolerance_m. A return there now is something that moved in;
+// a return the older scan could not see (behind something, round a corner) is not.
+bool seenFreeIn(const PlanarScan& older, const Eigen::Vector2d& p_O, double tolerance_m) {
+  const Eigen::Vector2d origin_O = Eigen::Vector2d(older.odom.x_m, older.odom.y_m) +
+                                   rotation(older.odom.yaw_rad) * Eigen::Vector2d(older.origin_forward_m, older.origin_left_m);
+  const Eigen::Vector2d r = p_O - origin_O;
+  const double dist = r.norm();
+  if (dist >= older.range_max_m || older.angle_step_rad <= 0) return false;
+  const double a = wrapAngle(std::atan2(r.y(), r.x()) - older.odom.yaw_rad - older.angle_min_rad);
+  const long n = static_cast<long>(older.ranges_m.size());
+  const double turn = 2 * std::numbers::pi / older.angle_step_rad;  // beams in a full circle
+  long i = std::lround((a < 0 ? a + 2 * std::numbers::pi : a) / older.angle_step_rad);
+  if (i >= n && std::lround(turn) == n) i -= n;  // a full circle wraps
+  if (i < 0 || i >= n) return false;
+  for (long j = i - 1; j <= i + 1; ++j) {
+    long k = j;
+    if (std::lround(turn) == n) k = (j + n) % n;
+    if (k < 0 || k >= n) continue;
+    if (!(older.ranges_m[k] > dist + tolerance_m)) return false;
+  }
+  return true;
+}
+
+void PathFollower::readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R,
+                            double target_mask_m) {
   points_R_.clear();
   moving_.clear();
   if (scan.empty()) return;
   const bool fresh = scan.stamp_s != last_scan_stamp_s_;
   last_scan_stamp_s_ = scan.stamp_s;
   // The older scan to compare with: the newest at least moving_window_s older than this one.
-  const OldScan* older = nullptr;
+  const PlanarScan* older = nullptr;
   for (const auto& h : history_)
     if (h.stamp_s <= scan.stamp_s - params_.moving_window_s + 1e-9) older = &h;
-  OldScan now{scan.stamp_s, {}};
   const Eigen::Matrix2d R_OS = rotation(scan.odom.yaw_rad);
   const Eigen::Vector2d p_OS(scan.odom.x_m, scan.odom.y_m);
-  const double tol2 = params_.moving_tolerance_m * params_.moving_tolerance_m;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     if (!scan.hit(i)) continue;
     const Eigen::Vector2d p_then = scan.point_R(i);
-    const Eigen::Vector2d p_O = p_OS + R_OS * p_then;
-    if (fresh) now.points_O.push_back(p_O);
     const Eigen::Vector2d p_R = moveWithOdometry(p_then, scan.odom, odom);
-    if (target_R && (p_R - *target_R).norm() < params_.target_mask_m) continue;
-    bool moves = false;
-    if (older && p_R.norm() < params_.yield_distance_m + params_.half_length_m) {
-      moves = true;
-      for (const auto& q : older->points_O)
-        if ((q - p_O).squaredNorm() <= tol2) {
-          moves = false;
-          break;
-        }
-    }
+    if (target_R && (p_R - *target_R).norm() < target_mask_m) continue;
+    const bool moves = older && p_R.norm() < params_.yield_distance_m + params_.half_length_m &&
+                       seenFreeIn(*older, p_OS + R_OS * p_then, params_.moving_tolerance_m);
     points_R_.push_back(p_R);
     moving_.push_back(moves);
   }
   if (fresh) {
-    history_.push_back(std::move(now));
+    history_.push_back(scan);
     while (!history_.empty() && history_.front().stamp_s < scan.stamp_s - kHistorySpan_s) history_.pop_front();
   }
 }
@@ -357,7 +374,18 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
                       target.p_RT.allFinite();
   if (usable) remember(p_OR + rotation(odom.yaw_rad) * target.p_RT);
   prune(p_OR);
-  readScan(scan, odom, usable ? &target.p_RT : nullptr);
+  // The target's own legs are in the scan: masked where it is, or, lost, where it would be by now
+  // (the mask growing with the time it has been unseen).
+  if (usable) {
+    readScan(scan, odom, &target.p_RT, params_.target_mask_m);
+  } else if (has_last_seen_) {
+    const double unseen_s = std::min(t_s_ - last_seen_s_, kPredictHorizon_s);
+    const Eigen::Vector2d predicted_O = last_seen_p_OT_ + (has_v_OT_ ? Eigen::Vector2d(v_OT_ * unseen_s) : Eigen::Vector2d::Zero());
+    const Eigen::Vector2d predicted_R = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
+    readScan(scan, odom, &predicted_R, params_.target_mask_m + kLostMaskGrowth_mps * unseen_s);
+  } else {
+    readScan(scan, odom, nullptr, 0);
+  }
 
   VelocityCommand preferred;
   std::vector<Eigen::Vector2d> path_O;

@@ -19,10 +19,12 @@
 //   Of those, it takes the one nearest the speed and heading law's own command, less a reward
 //   for clearance below clearance_reward_m. None admissible: stop.
 // - People: returns within target_mask_m of the target's estimate are the target (the distance
-//   law keeps off it). A return within path_corridor_m of the path ahead and nearer than
-//   yield_distance_m that was not there moving_window_s earlier (by more than moving_tolerance_m,
-//   in the odometry frame) is someone walking in the way: the robot yields (no forward motion)
-//   until it has gone. Standing people are obstacles like any other.
+//   law keeps off it; while the target is lost, of where it would be by now, the mask growing).
+//   A return within path_corridor_m of the path ahead and nearer than yield_distance_m where the
+//   scan of moving_window_s earlier saw free space (its beams there reached more than
+//   moving_tolerance_m beyond: the odometry frame's free-space test, so that what the robot only
+//   now sees round a corner does not count) is someone walking in the way: the robot yields (no
+//   forward motion) until they have gone. Standing people are obstacles like any other.
 // - Hard stop: whatever was chosen, forward motion is zeroed (even against max_accel) when its
 //   arc touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
 // - Target lost: it drives along the path to last_seen_stop_m short of where the target was last
@@ -49,11 +51,12 @@ struct PathFollowerParams {
   double crumb_spacing_m = 0.2;
   double crumb_reached_m = 0.45;
   double lookahead_m = 0.8;
-  double target_mask_m = 0.45;      // scan returns this near the target's estimate are the target
+  double target_mask_m = 0.6;       // scan returns this near the target's estimate are the target
+                                    // (its pelvis: a stride puts the feet 0.4 m from it)
   double path_corridor_m = 0.6;     // returns this near the path ahead are in the robot's way
   double yield_distance_m = 2.0;    // someone walking in the way nearer than this: yield
   double moving_window_s = 0.4;     // a return is compared with the scan this much older
-  double moving_tolerance_m = 0.15; // farther than this from every older return: moving
+  double moving_tolerance_m = 0.15; // the older beams reached this far beyond a return: moving
   double clearance_reward_m = 0.5;  // clearance beyond this earns nothing more
   int v_samples = 5;                // speeds sampled across the dynamic window
   int omega_samples = 11;           // yaw rates sampled across it
@@ -87,10 +90,6 @@ class PathFollower : public Controller {
     double t_s;
     Eigen::Vector2d p_OT;
   };
-  struct OldScan {
-    double stamp_s;
-    std::vector<Eigen::Vector2d> points_O;
-  };
 
   void remember(const Eigen::Vector2d& p_OT);
   void prune(const Eigen::Vector2d& p_OR);
@@ -100,7 +99,8 @@ class PathFollower : public Controller {
   VelocityCommand wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
                          const Eigen::Vector2d& p_RT) const;
   // The obstacle returns in the robot frame now; marks which move; updates the scan history.
-  void readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R);
+  // Returns within target_mask_m of target_R (when given) are the target's and left out.
+  void readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R, double target_mask_m);
   // Time (s) the robot holds (v, omega) before its footprint grown by clearance_m touches a return;
   // 0 when it touches now, infinity when not within horizon_s.
   double timeToTouch(double v, double omega, double clearance_m) const;
@@ -118,6 +118,7 @@ class PathFollower : public Controller {
   std::vector<Sample> recent_;
   bool has_last_seen_ = false;
   Eigen::Vector2d last_seen_p_OT_{0, 0};
+  double last_seen_s_ = 0;
   Eigen::Vector2d v_OT_{0, 0};
   bool has_v_OT_ = false;
   double lost_at_s_ = 0;
@@ -125,7 +126,7 @@ class PathFollower : public Controller {
   // This step's scan returns, robot frame, and whether each is someone moving.
   std::vector<Eigen::Vector2d> points_R_;
   std::vector<char> moving_;
-  std::deque<OldScan> history_;
+  std::deque<PlanarScan> history_;  // the last kHistorySpan_s of scans, for the moving test
   double last_scan_stamp_s_ = -1;
 };
 

@@ -29,4 +29,5 @@ people:
       - {to: [5.0, 4.6], speed: 0.8}
       - {wait: 4.0}
 expect:
+  following: {distance_rms_error_max: 0.5}
   safety: {collisions_max: 0, robot_caused_collisions_max: 0}
