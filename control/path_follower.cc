@@ -24,6 +24,7 @@ constexpr double kCreepSpeed_mps = 0.15;
 constexpr double kArcStep_s = 0.05;         // footprint poses along a candidate arc
 constexpr double kHistorySpan_s = 1.5;      // scan history kept for the moving test
 constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as it walked this long
+constexpr int kMinMovingReturns = 3;        // moving returns in the way that make someone walking
 constexpr double kLostMaskGrowth_mps = 0.3; // and grows this fast, as where it is grows uncertain
 
 std::string num(double x) {
@@ -420,14 +421,17 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
 
   mode_ = behaviour_;  // yielding or blocked below say so for this step only
   // Someone walking in the way: no forward motion until they have passed.
+  // A person is several returns (legs are some 0.12 m across): one alone is taken for noise.
   if (preferred.v_mps > 0 && path_O.size() >= 2) {
     const Eigen::Matrix2d R_OR = rotation(odom.yaw_rad);
-    for (std::size_t i = 0; i < points_R_.size(); ++i) {
+    int in_the_way = 0;
+    for (std::size_t i = 0; i < points_R_.size() && in_the_way < kMinMovingReturns; ++i) {
       if (!moving_[i] || points_R_[i].x() <= 0 || points_R_[i].norm() > params_.yield_distance_m) continue;
-      if (distanceToPath(path_O, p_OR + R_OR * points_R_[i]) > params_.path_corridor_m) continue;
+      if (distanceToPath(path_O, p_OR + R_OR * points_R_[i]) <= params_.path_corridor_m) ++in_the_way;
+    }
+    if (in_the_way >= kMinMovingReturns) {
       preferred.v_mps = 0;
       mode_ = Mode::kYielding;
-      break;
     }
   }
 

@@ -3,6 +3,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,8 +16,10 @@ void scanFromDepth(const cv::Mat& depth_m, const StereoCalibration& calibration,
     throw std::invalid_argument("scanFromDepth: the depth image must be CV_32FC1 of the calibration's size");
   const CameraMount& mount = calibration.mount;
   const double cp = std::cos(mount.pitch_rad), sp = std::sin(mount.pitch_rad);
-  const int beams = k.width;
+  // Beams evenly spaced in angle, one column's angular width apart at the centre (where columns are
+  // widest in angle), so that every beam has a column: fewer beams than columns.
   const double half_fov = std::atan2(k.width / 2.0, k.fx);
+  const int beams = std::max(1, static_cast<int>(std::floor(2 * half_fov * k.fx)) + 1);
   out.stamp_s = stamp_s;
   out.odom = odom;
   out.origin_forward_m = mount.forward_m;

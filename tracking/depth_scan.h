@@ -3,8 +3,8 @@
 // laser: depth-image-to-laserscan. Every pixel with a depth is placed in the robot frame through the
 // camera's mount (StereoCalibration::mount: height, forward and lateral offset, pitch); those
 // between band_min_m and band_max_m above the floor (people, walls, furniture; not the floor) count,
-// and each beam, one per image column across the horizontal field of view, reads the nearest of
-// them in its direction. The scan's origin is the camera's place on the robot.
+// and each beam, evenly spaced across the horizontal field of view one central column's width apart
+// (about one per column), reads the nearest of them in its direction. The scan's origin is the camera's place on the robot.
 //
 // The depth comes from the pair itself (StereoDepthScanner): OpenCV's block matcher at half
 // resolution (64 disparities: nearer than fx/2 * baseline / 64, some 0.4 m for the repository's

@@ -71,7 +71,7 @@ TEST(ScenarioSpec, PluginProblemsNameTheKey) {
   EXPECT_NE(msg.find("key 'tracker.params': only with type: plugin"), std::string::npos) << msg;
   EXPECT_NE(msg.find("key 'controller.library': only with type: plugin"), std::string::npos) << msg;
   msg = problemsOf(scenario("{type: oracle}", "{type: mpc}"));
-  EXPECT_NE(msg.find("key 'controller.type': unknown controller 'mpc' (known: follower, plugin)"), std::string::npos)
+  EXPECT_NE(msg.find("key 'controller.type': unknown controller 'mpc' (known: follower, path_follower, plugin)"), std::string::npos)
       << msg;
   msg = problemsOf(scenario(std::string("{type: plugin, library: ") + FOLLOWSIM_WRONG_ABI_PLUGIN + "}"));
   EXPECT_NE(msg.find("test.yaml:4:34: key 'tracker.library': plugin library '" + std::string(FOLLOWSIM_WRONG_ABI_PLUGIN) +

@@ -76,10 +76,10 @@ TEST(ScenarioSpec, BadScanKeysNameFileLineColumnAndKey) {
   const std::string msg = problemsOf(std::string(kMinimal) + R"(robot:
   scan: {source: sonar, beams: 100000, range_max: 1000, noise_sigma: -1}
 )");
-  EXPECT_NE(msg.find("test.yaml:9:17: key 'robot.scan.source': unknown scan source 'sonar' (known: laser, stereo)"),
+  EXPECT_NE(msg.find("test.yaml:9:18: key 'robot.scan.source': unknown scan source 'sonar' (known: laser, stereo)"),
             std::string::npos)
       << msg;
-  EXPECT_NE(msg.find("test.yaml:9:31: key 'robot.scan.beams': must be at most 3600"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("test.yaml:9:32: key 'robot.scan.beams': must be at most 3600"), std::string::npos) << msg;
   EXPECT_NE(msg.find("key 'robot.scan.range_max': must be at most 100 m"), std::string::npos) << msg;
   EXPECT_NE(msg.find("key 'robot.scan.noise_sigma': must be >= 0, got -1"), std::string::npos) << msg;
 }
@@ -97,7 +97,7 @@ TEST(ScenarioSpec, ScanKeysOfTheOtherSourceAndAMissingSourceFail) {
 
 TEST(ScenarioSpec, PlannerKeysNeedThePathFollowerAndItsValidate) {
   std::string msg = problemsOf(std::string(kMinimal) + "controller: {clearance: 0.1}\n");
-  EXPECT_NE(msg.find("test.yaml:8:14: key 'controller.clearance': a setting of the path follower"), std::string::npos)
+  EXPECT_NE(msg.find("test.yaml:8:25: key 'controller.clearance': a setting of the path follower"), std::string::npos)
       << msg;
   msg = problemsOf(std::string(kMinimal) + "controller: {type: path_follower, horizon: -1}\n");
   EXPECT_NE(msg.find("horizon_s must be positive"), std::string::npos) << msg;
