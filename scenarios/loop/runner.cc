@@ -1,5 +1,6 @@
 #include "scenarios/loop/runner.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -44,6 +45,12 @@ Eigen::Vector2d moveWithOdometry(const Eigen::Vector2d& p, const Odometry& then,
   const Eigen::Vector2d d = p_O - Eigen::Vector2d(now.x_m, now.y_m);
   return {c1 * d.x() + s1 * d.y(), -s1 * d.x() + c1 * d.y()};
 }
+
+#if defined(__SANITIZE_THREAD__)
+constexpr bool kThreadSanitizer = true;
+#else
+constexpr bool kThreadSanitizer = false;
+#endif
 
 struct DelayedFrame {
   StereoFrame frame;
@@ -238,8 +245,14 @@ bool Runner::sense() {
   t0 = Clock::now();
   // Render into fresh buffers where someone still holds last tick's (the delay queue, a
   // dataset's writers): observers may keep the images they are shown without copying them.
+  // A writer thread drops its copy with an atomic decrement: read the count with acquire, so
+  // that the writer's reads of the buffer come before this thread renders into it again.
+  // ThreadSanitizer cannot see that decrement (OpenCV is not instrumented) and would report
+  // the reuse, so a TSan build always takes fresh buffers.
   for (cv::Mat* image : {&s.frame.left, &s.frame.right, &s.depth, &s.depth_right, &s.mask_left, &s.mask_right})
-    if (image->u != nullptr && image->u->refcount > 1) *image = cv::Mat();
+    if (image->u != nullptr &&
+        (kThreadSanitizer || std::atomic_ref<int>(image->u->refcount).load(std::memory_order_acquire) > 1))
+      *image = cv::Mat();
   s.frame.index = k;
   s.frame.stamp_s = t;
   s.renderer.renderColour(s.frame.left, s.frame.right, &s.depth, s.want_right_mask ? &s.depth_right : nullptr);
