@@ -44,7 +44,9 @@ rm -rf "$logs"
 mkdir -p "$logs"
 # exitcode=86: no test expects it (the command line's 1 and 2 are expected by some).
 common="log_path=$logs/$kind:exitcode=86:print_stacktrace=1"
-export ASAN_OPTIONS="$common:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=0"
+# Leak checking is off: Mesa's DRI driver is unloaded before exit, and what it leaks (112 bytes
+# in loop_tests) then has a stack no one can name or suppress. FOLLOWSIM_LSAN=1 turns it on.
+export ASAN_OPTIONS="$common:detect_leaks=${FOLLOWSIM_LSAN:-0}:check_initialization_order=1:strict_init_order=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="$common:halt_on_error=1:suppressions=$supp/ubsan.supp"
 export TSAN_OPTIONS="$common:halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
