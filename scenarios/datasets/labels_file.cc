@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -27,6 +29,21 @@ Eigen::Vector3d vec3From(const json& j) {
   const auto v = j.get<std::vector<double>>();
   if (v.size() != 3) throw std::runtime_error("a position needs 3 numbers");
   return {v[0], v[1], v[2]};
+}
+
+// An integer field, `fallback` when it is absent: a JSON integer that fits T. nlohmann's get<int>()
+// of a float converts it unchecked, which is undefined behaviour out of range (found by
+// fuzz_sequence: "visible_pixels_left": 3.4e129).
+template <typename T>
+T integerField(const json& j, const char* key, T fallback) {
+  if (!j.contains(key)) return fallback;
+  const json& v = j.at(key);
+  const bool fits = v.is_number_unsigned()
+                        ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                        : v.is_number_integer() && v.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
+                              v.get<std::int64_t>() <= std::numeric_limits<T>::max();
+  if (!fits) throw std::runtime_error(fmt::format("'{}' is {}, not an integer that fits", key, v.dump()));
+  return v.is_number_unsigned() ? static_cast<T>(v.get<std::uint64_t>()) : static_cast<T>(v.get<std::int64_t>());
 }
 
 }  // namespace
@@ -66,8 +83,8 @@ FrameLabels readLabels(const std::filesystem::path& file) {
   FrameLabels l;
   try {
     const json j = json::parse(in);
-    l.frame = j.value("frame", 0);
-    l.tick = j.value("tick", std::int64_t{0});
+    l.frame = integerField(j, "frame", 0);
+    l.tick = integerField(j, "tick", std::int64_t{0});
     l.time_s = j.at("time_s").get<double>();
     const json& world = j.at("robot_world");
     l.robot_world = {world.at("x_m").get<double>(), world.at("y_m").get<double>(), world.at("yaw_rad").get<double>()};
@@ -82,12 +99,13 @@ FrameLabels readLabels(const std::filesystem::path& file) {
     for (const json& p : j.value("people", json::array())) {
       PersonLabel q;
       q.id = p.at("id").get<std::string>();
-      q.mask_id = p.at("mask_id").get<int>();
+      if (!p.contains("mask_id")) throw std::runtime_error("a person needs a mask_id");
+      q.mask_id = integerField(p, "mask_id", 0);
       q.target = p.at("target").get<bool>();
       q.visible_fraction = p.at("visible_fraction").get<double>();
       q.occluded = p.value("occluded", false);
       q.truncated = p.value("truncated", false);
-      q.visible_pixels_left = p.value("visible_pixels_left", 0);
+      q.visible_pixels_left = integerField(p, "visible_pixels_left", 0);
       q.box_left = boxFrom(p.value("box_left", json()));
       q.box_right = boxFrom(p.value("box_right", json()));
       q.amodal_box_left = boxFrom(p.value("amodal_box_left", json()));

@@ -212,6 +212,36 @@ TEST(LabelsFile, ReadsBackWhatWasWritten) {
   fs::remove(file);
 }
 
+// Integer fields must be integers that fit: a float there was converted unchecked (undefined
+// behaviour out of int's range; fuzz_sequence's input is kept in tests/fuzz/corpus/sequence/).
+TEST(LabelsFile, AnIntegerFieldThatIsAFloatOrTooLargeIsNamed) {
+  const fs::path file = fs::temp_directory_path() / ("followsim_labels_int_" + std::to_string(::getpid()) + ".json");
+  const std::string person =
+      R"("id": "target", "target": true, "visible_fraction": 1, "pelvis_camera_m": [0, 0, 2], "pelvis_world_m": [2, 0, 1])";
+  const std::string head = R"({"frame": 1, "time_s": 0.5, "robot_world": {"x_m": 0, "y_m": 0, "yaw_rad": 0}, )";
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"visible_pixels_left", head + R"("people": [{)" + person + R"(, "mask_id": 1, "visible_pixels_left": 3.4e129}]})"},
+      {"visible_pixels_left", head + R"("people": [{)" + person + R"(, "mask_id": 1, "visible_pixels_left": 12.5}]})"},
+      {"mask_id", head + R"("people": [{)" + person + R"(, "mask_id": 4294967296}]})"},
+      {"tick", R"({"frame": 1, "tick": 1e19, "time_s": 0.5, "robot_world": {"x_m": 0, "y_m": 0, "yaw_rad": 0}})"},
+      {"frame", R"({"frame": -3000000000, "time_s": 0.5, "robot_world": {"x_m": 0, "y_m": 0, "yaw_rad": 0}})"}};
+  for (const auto& [key, text] : bad) {
+    std::ofstream(file) << text;
+    try {
+      readLabels(file);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + key + "'"), std::string::npos) << e.what();
+    }
+  }
+  std::ofstream(file) << head + R"("people": [{)" + person + R"(, "mask_id": 2, "visible_pixels_left": 2147483647}]})";
+  const FrameLabels good = readLabels(file);
+  ASSERT_EQ(good.people.size(), 1u);
+  EXPECT_EQ(good.people[0].mask_id, 2);
+  EXPECT_EQ(good.people[0].visible_pixels_left, 2147483647);
+  fs::remove(file);
+}
+
 }  // namespace
 }  // namespace followsim
 
