@@ -2,6 +2,7 @@ add_library(followsim_control STATIC
   controller.cc
   follower.cc
   path_follower.cc
+  target_velocity.cc
   controller_plugin.cc
 )
 add_library(followsim::control ALIAS followsim_control)

@@ -11,9 +11,6 @@ namespace followsim {
 
 namespace {
 
-constexpr double kVelocityWindow_s = 1.0;    // target velocity: line fit over this much history
-constexpr double kMinVelocitySpan_s = 0.3;   // shorter history gives no velocity estimate
-constexpr std::size_t kMaxSamples = 64;      // bounds the window at high control rates
 constexpr double kStandingSpeed_mps = 0.2;   // slower targets count as standing still
 constexpr double kArriveTolerance_m = 0.05;
 constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for along its path this long  // last-seen point reached within this
@@ -88,7 +85,6 @@ Follower::Follower(const FollowerParams& params) : params_(params) {
     for (const auto& p : problems) msg += "\n  " + p;
     throw std::invalid_argument(msg);
   }
-  recent_.reserve(kMaxSamples);
 }
 
 VelocityCommand Follower::doStep(const TargetInRobot& target, const Odometry& odom, double dt_s) {
@@ -139,7 +135,7 @@ VelocityCommand Follower::follow(const Eigen::Vector2d& p_RT, double yaw_rad) co
   // The target's own motion as feedforward, so a walking target is held at follow distance
   // rather than at the distance where the P term alone makes walking speed.
   const Eigen::Vector2d v_RT =
-      has_v_OT_ ? Eigen::Vector2d(rotation(-yaw_rad) * v_OT_) : Eigen::Vector2d::Zero();
+      velocity_.valid() ? Eigen::Vector2d(rotation(-yaw_rad) * velocity_.velocity()) : Eigen::Vector2d::Zero();
   const double away = v_RT.dot(u_R);
   const double sideways = u_R.x() * v_RT.y() - u_R.y() * v_RT.x();
 
@@ -166,33 +162,7 @@ void Follower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR
   const Eigen::Vector2d r = p_OT - p_OR;
   last_bearing_O_rad_ = std::atan2(r.y(), r.x());
 
-  const auto stale = std::find_if(recent_.begin(), recent_.end(), [&](const Sample& s) {
-    return s.t_s >= t_s_ - kVelocityWindow_s;
-  });
-  recent_.erase(recent_.begin(), stale);
-  if (recent_.size() >= kMaxSamples) recent_.erase(recent_.begin());
-  recent_.push_back({t_s_, p_OT});
-
-  // Least-squares line through the window: a low-pass on position noise that has no lag for
-  // a target walking at constant velocity.
-  has_v_OT_ = false;
-  if (recent_.size() < 3 || recent_.back().t_s - recent_.front().t_s < kMinVelocitySpan_s) return;
-  double t_mean = 0;
-  Eigen::Vector2d p_mean = Eigen::Vector2d::Zero();
-  for (const auto& s : recent_) {
-    t_mean += s.t_s;
-    p_mean += s.p_OT;
-  }
-  t_mean /= recent_.size();
-  p_mean /= recent_.size();
-  double stt = 0;
-  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
-  for (const auto& s : recent_) {
-    stt += (s.t_s - t_mean) * (s.t_s - t_mean);
-    stp += (s.t_s - t_mean) * (s.p_OT - p_mean);
-  }
-  v_OT_ = stp / stt;
-  has_v_OT_ = true;
+  velocity_.add(t_s_, p_OT);
 }
 
 void Follower::startSearch() {
@@ -201,8 +171,8 @@ void Follower::startSearch() {
   searching_ = false;
   search_sign_ = 1;
   // Where the target was walking to; a target standing still is looked for where it stood.
-  heading_goal_rad_ = has_v_OT_ && v_OT_.norm() >= kStandingSpeed_mps
-                          ? std::atan2(v_OT_.y(), v_OT_.x())
+  heading_goal_rad_ = velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps
+                          ? std::atan2(velocity_.velocity().y(), velocity_.velocity().x())
                           : last_bearing_O_rad_;
 }
 
@@ -230,9 +200,9 @@ VelocityCommand Follower::turnToHeading(const Eigen::Vector2d& p_OR, double yaw_
     // Look where the target would be now, had it walked on as it was walking: a person hidden
     // while crossing the view comes out ahead of where it went in.
     const double lost_for_s = std::min(t_s_ - lost_at_s_, kPredictHorizon_s);
-    if (has_v_OT_ && v_OT_.norm() >= kStandingSpeed_mps) {
-      const Eigen::Vector2d r = last_seen_p_OT_ + v_OT_ * lost_for_s - p_OR;
-      heading_goal_rad_ = r.norm() > 0.1 ? std::atan2(r.y(), r.x()) : std::atan2(v_OT_.y(), v_OT_.x());
+    if (velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps) {
+      const Eigen::Vector2d r = last_seen_p_OT_ + velocity_.velocity() * lost_for_s - p_OR;
+      heading_goal_rad_ = r.norm() > 0.1 ? std::atan2(r.y(), r.x()) : std::atan2(velocity_.velocity().y(), velocity_.velocity().x());
     }
     const double e = wrapAngle(heading_goal_rad_ - yaw_rad);
     if (std::abs(e) > kHeadingTolerance_rad || lost_for_s < kPredictHorizon_s) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/target_velocity.h"
 #include "control/types.h"
 #include "tracking/types.h"
 
@@ -71,12 +72,6 @@ class Follower : public Controller {
   VelocityCommand doStep(const TargetInRobot& target, const Odometry& odom, double dt_s) override;
 
  private:
-  // A last-seen target position in the odometry frame, at follower time t_s.
-  struct Sample {
-    double t_s;
-    Eigen::Vector2d p_OT;
-  };
-
   VelocityCommand follow(const Eigen::Vector2d& p_RT, double yaw_rad) const;
   double forwardCap(double d_m) const;
   VelocityCommand goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad);
@@ -89,12 +84,10 @@ class Follower : public Controller {
   FollowerMode mode_ = FollowerMode::kStopped;
   double t_s_ = 0;                      // follower time, sum of dt_s
   VelocityCommand last_cmd_;            // for the acceleration limits
-  std::vector<Sample> recent_;          // last-seen positions over the velocity window
+  TargetVelocityFit velocity_;          // of the last-seen positions, odometry frame
   bool has_last_seen_ = false;
   Eigen::Vector2d last_seen_p_OT_{0, 0};
   double last_bearing_O_rad_ = 0;       // direction robot -> target when last seen, odom frame
-  Eigen::Vector2d v_OT_{0, 0};          // target velocity estimate, odom frame, m/s
-  bool has_v_OT_ = false;
   double lost_at_s_ = 0;                // follower time of the loss
   double heading_goal_rad_ = 0;         // yaw to turn to after reaching the last-seen point:
                                         // towards the target's predicted position

@@ -13,9 +13,6 @@ namespace followsim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kVelocityWindow_s = 1.0;   // target velocity: line fit over this much history
-constexpr double kMinVelocitySpan_s = 0.3;
-constexpr std::size_t kMaxSamples = 64;
 constexpr std::size_t kMaxCrumbs = 4000;    // 800 m of path at the default spacing
 constexpr double kStandingSpeed_mps = 0.2;
 constexpr double kArriveTolerance_m = 0.05;
@@ -110,7 +107,6 @@ PathFollower::PathFollower(const PathFollowerParams& params) : params_(params) {
     for (const auto& p : problems) msg += "\n  " + p;
     throw std::invalid_argument(msg);
   }
-  recent_.reserve(kMaxSamples);
 }
 
 std::string PathFollower::modeName() const {
@@ -136,30 +132,7 @@ void PathFollower::remember(const Eigen::Vector2d& p_OT) {
   if (crumbs_.empty() || (p_OT - crumbs_.back()).norm() >= params_.crumb_spacing_m) crumbs_.push_back(p_OT);
   if (crumbs_.size() > kMaxCrumbs) crumbs_.pop_front();
 
-  const auto stale = std::find_if(recent_.begin(), recent_.end(),
-                                  [&](const Sample& s) { return s.t_s >= t_s_ - kVelocityWindow_s; });
-  recent_.erase(recent_.begin(), stale);
-  if (recent_.size() >= kMaxSamples) recent_.erase(recent_.begin());
-  recent_.push_back({t_s_, p_OT});
-  // Least-squares line through the window, as the Follower's.
-  has_v_OT_ = false;
-  if (recent_.size() < 3 || recent_.back().t_s - recent_.front().t_s < kMinVelocitySpan_s) return;
-  double t_mean = 0;
-  Eigen::Vector2d p_mean = Eigen::Vector2d::Zero();
-  for (const auto& s : recent_) {
-    t_mean += s.t_s;
-    p_mean += s.p_OT;
-  }
-  t_mean /= recent_.size();
-  p_mean /= recent_.size();
-  double stt = 0;
-  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
-  for (const auto& s : recent_) {
-    stt += (s.t_s - t_mean) * (s.t_s - t_mean);
-    stp += (s.t_s - t_mean) * (s.p_OT - p_mean);
-  }
-  v_OT_ = stp / stt;
-  has_v_OT_ = true;
+  velocity_.add(t_s_, p_OT);
 }
 
 void PathFollower::prune(const Eigen::Vector2d& p_OR) {
@@ -189,7 +162,7 @@ VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O,
     const double d = p_RT.norm();
     const Eigen::Vector2d u_R = d > 1e-6 ? Eigen::Vector2d(p_RT / d) : Eigen::Vector2d(1, 0);
     const Eigen::Vector2d v_RT =
-        has_v_OT_ ? Eigen::Vector2d(rotation(-odom.yaw_rad) * v_OT_) : Eigen::Vector2d::Zero();
+        velocity_.valid() ? Eigen::Vector2d(rotation(-odom.yaw_rad) * velocity_.velocity()) : Eigen::Vector2d::Zero();
     // The target's speed along its own path, as the Follower's feedforward away from the robot.
     const double away = along > d + 0.3 ? v_RT.norm() : v_RT.dot(u_R);
     c.v_mps = std::clamp(away + f.distance_gain * (along - f.follow_distance_m), -f.max_reverse_mps, f.max_speed_mps);
@@ -381,7 +354,7 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     readScan(scan, odom, &target.p_RT, params_.target_mask_m);
   } else if (has_last_seen_) {
     const double unseen_s = std::min(t_s_ - last_seen_s_, kPredictHorizon_s);
-    const Eigen::Vector2d predicted_O = last_seen_p_OT_ + (has_v_OT_ ? Eigen::Vector2d(v_OT_ * unseen_s) : Eigen::Vector2d::Zero());
+    const Eigen::Vector2d predicted_O = last_seen_p_OT_ + (velocity_.valid() ? Eigen::Vector2d(velocity_.velocity() * unseen_s) : Eigen::Vector2d::Zero());
     const Eigen::Vector2d predicted_R = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
     readScan(scan, odom, &predicted_R, params_.target_mask_m + kLostMaskGrowth_mps * unseen_s);
   } else {
@@ -402,7 +375,7 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
       behaviour_ = Mode::kGoingToLastSeen;
       lost_at_s_ = t_s_;
       const Eigen::Vector2d r = last_seen_p_OT_ - p_OR;
-      heading_goal_rad_ = has_v_OT_ && v_OT_.norm() >= kStandingSpeed_mps ? std::atan2(v_OT_.y(), v_OT_.x())
+      heading_goal_rad_ = velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps ? std::atan2(velocity_.velocity().y(), velocity_.velocity().x())
                                                                             : std::atan2(r.y(), r.x());
     }
     if (behaviour_ != Mode::kStopped && t_s_ - lost_at_s_ >= f.lost_timeout_s - 1e-9) behaviour_ = Mode::kStopped;

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/target_velocity.h"
 #include "control/follower.h"
 
 namespace followsim {
@@ -86,11 +87,6 @@ class PathFollower : public Controller {
                                  double dt_s) override;
 
  private:
-  struct Sample {
-    double t_s;
-    Eigen::Vector2d p_OT;
-  };
-
   void remember(const Eigen::Vector2d& p_OT);
   void prune(const Eigen::Vector2d& p_OR);
   // The path from the robot, odometry frame: the robot, the crumbs, the goal.
@@ -115,12 +111,10 @@ class PathFollower : public Controller {
   double t_s_ = 0;
   VelocityCommand last_cmd_;
   std::deque<Eigen::Vector2d> crumbs_;
-  std::vector<Sample> recent_;
+  TargetVelocityFit velocity_;  // of the seen positions, odometry frame
   bool has_last_seen_ = false;
   Eigen::Vector2d last_seen_p_OT_{0, 0};
   double last_seen_s_ = 0;
-  Eigen::Vector2d v_OT_{0, 0};
-  bool has_v_OT_ = false;
   double lost_at_s_ = 0;
   double heading_goal_rad_ = 0;
   // This step's scan returns, robot frame, and whether each is someone moving.

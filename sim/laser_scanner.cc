@@ -6,18 +6,13 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/splitmix64.h"
 #include "sim/world.h"
 
 namespace followsim {
 
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 // A standard normal draw by Box-Muller from two splitmix64 draws: the same numbers on any machine
 // (std::normal_distribution's are the library's own).

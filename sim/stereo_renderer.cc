@@ -10,6 +10,7 @@
 
 #include "sim/mujoco_util.h"
 #include "sim/person_lod.h"
+#include "sim/splitmix64.h"
 #include "sim/world.h"
 
 namespace followsim {
@@ -176,13 +177,6 @@ void StereoRenderer::renderColour(cv::Mat& left, cv::Mat& right, cv::Mat* depth_
 }
 
 namespace {
-// splitmix64 (Steele, Lea and Flood 2014): a full-period 64-bit generator of plain integer steps.
-std::uint64_t splitmix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 }  // namespace
 
 std::uint64_t cameraNoiseKey(std::uint64_t seed, std::int64_t tick, int which) {

@@ -1,0 +1,16 @@
+#pragma once
+// splitmix64 (Steele, Lea and Flood 2014): a full-period 64-bit generator of plain integer steps,
+// for seeded noise that replays from a seed whatever the standard library.
+
+#include <cstdint>
+
+namespace followsim {
+
+inline std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace followsim
