@@ -7,25 +7,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/planar.h"
+
 namespace followsim {
 
 namespace {
 
 constexpr double kStandingSpeed_mps = 0.2;   // slower targets count as standing still
-constexpr double kArriveTolerance_m = 0.05;
-constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for along its path this long  // last-seen point reached within this
+constexpr double kArriveTolerance_m = 0.05;   // last-seen point reached within this
+constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for along its path this long
 constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
 constexpr double kHeadingTolerance_rad = 0.1;
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-double wrapAngle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
-
-Eigen::Matrix2d rotation(double yaw_rad) { return Eigen::Rotation2Dd(yaw_rad).toRotationMatrix(); }
+using planar::num;
+using planar::rotation;
+using planar::wrapAngle;
 
 }  // namespace
 

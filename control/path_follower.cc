@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "control/planar.h"
+
 namespace followsim {
 
 namespace {
@@ -24,14 +26,9 @@ constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as 
 constexpr int kMinMovingReturns = 3;        // moving returns in the way that make someone walking
 constexpr double kLostMaskGrowth_mps = 0.3; // and grows this fast, as where it is grows uncertain
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-double wrapAngle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
-Eigen::Matrix2d rotation(double yaw_rad) { return Eigen::Rotation2Dd(yaw_rad).toRotationMatrix(); }
+using planar::num;
+using planar::rotation;
+using planar::wrapAngle;
 
 // A point of the robot frame at odometry pose `then`, in the robot frame at `now`.
 Eigen::Vector2d moveWithOdometry(const Eigen::Vector2d& p, const Odometry& then, const Odometry& now) {
