@@ -26,6 +26,10 @@ const std::vector<ComparedMetric>& comparedMetrics() {
       {"tracking", "id_switches", true, 0},
       {"safety", "collisions", true, 0},
       {"safety", "min_person_distance_m", false, 0.05},
+      {"safety", "robot_caused_collisions", true, 0},
+      {"safety", "intimate_space_s", true, 0.1},
+      {"safety", "personal_space_s", true, 0.1},
+      {"safety", "min_bystander_distance_m", false, 0.05},
   };
   return metrics;
 }

@@ -5,11 +5,13 @@
 // A metric regressed when it got worse by more than its absolute tolerance:
 //   lower is worse  (tolerance): following.within_band_frac (0.01), tracking.precision_20px,
 //                   tracking.precision_50px, tracking.success_50, tracking.auc (0.01 each),
-//                   following.min_distance_m, safety.min_person_distance_m (0.05 m each);
+//                   following.min_distance_m, safety.min_person_distance_m,
+//                   safety.min_bystander_distance_m (0.05 m each);
 //   higher is worse (tolerance): following.rms_error_m, following.mean_distance_error_m (0.05 m),
-//                   tracking.total_loss_s, tracking.longest_loss_s (0.1 s: about one camera tick),
+//                   tracking.total_loss_s, tracking.longest_loss_s, safety.intimate_space_s,
+//                   safety.personal_space_s (0.1 s: about one camera tick),
 //                   tracking.loss_events, tracking.reacquire_failures, tracking.id_switches,
-//                   safety.collisions (0: any increase).
+//                   safety.collisions, safety.robot_caused_collisions (0: any increase).
 // A metric is compared only when it is a number in both runs (undefined metrics, e.g. no visible
 // frames, are skipped); runs without metrics (error, crash, timeout) are not compared, as they
 // already fail. Runs only in one of the two are listed as added or removed, not as failures.

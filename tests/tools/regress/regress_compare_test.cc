@@ -55,7 +55,9 @@ TEST(RegressCompare, ComparedMetricsAreTheDocumentedOnesWithDirectionAndToleranc
       {"tracking", "loss_events", true, 0},           {"tracking", "total_loss_s", true, 0.1},
       {"tracking", "longest_loss_s", true, 0.1},      {"tracking", "reacquire_failures", true, 0},
       {"tracking", "id_switches", true, 0},           {"safety", "collisions", true, 0},
-      {"safety", "min_person_distance_m", false, 0.05}};
+      {"safety", "min_person_distance_m", false, 0.05}, {"safety", "robot_caused_collisions", true, 0},
+      {"safety", "intimate_space_s", true, 0.1},      {"safety", "personal_space_s", true, 0.1},
+      {"safety", "min_bystander_distance_m", false, 0.05}};
   const auto& table = followsim::tools::comparedMetrics();
   ASSERT_EQ(table.size(), documented.size());
   for (const auto& [group, key, higher_is_worse, tolerance] : documented) {
