@@ -241,15 +241,19 @@ std::optional<cv::Rect2d> amodalBox(const World& world, int person, int which) {
       uv.push_back(pixel(crossing));
     }
     if (uv.empty()) continue;
-    convexHull(uv, polygon);
 
+    // The polygon's extent is its vertices'; the lines it could fill lie in it, and when the box
+    // already holds them the hull need not be built.
     double u0 = INFINITY, v0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
-    for (const auto& q : polygon) {
+    for (const auto& q : uv) {
       u0 = std::min(u0, q.x());
       u1 = std::max(u1, q.x());
       v0 = std::min(v0, q.y());
       v1 = std::max(v1, q.y());
     }
+    if (std::ceil(u0) >= left && std::ceil(u1) <= right + 1 && std::ceil(v0) >= top && std::ceil(v1) <= bottom + 1)
+      continue;
+    convexHull(uv, polygon);
     if (const auto c = firstFilledLine(polygon, 0, u0, u1, left - 1)) left = *c;
     if (const auto c = lastFilledLine(polygon, 0, u0, u1, right + 1)) right = *c;
     if (const auto r = firstFilledLine(polygon, 1, v0, v1, top - 1)) top = *r;

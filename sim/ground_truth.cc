@@ -49,7 +49,7 @@ cv::Rect2d toRect(const Extent& b) {
 }  // namespace
 
 std::vector<PersonTruth> labelPeople(const World& world, const cv::Mat& mask_left,
-                                     const cv::Mat& mask_right) {
+                                     const cv::Mat& mask_right, bool amodal_boxes) {
   const int n = world.personCount();
   const auto left = extents(mask_left, n);
   const auto right = mask_right.empty() ? std::vector<Extent>(n + 1) : extents(mask_right, n);
@@ -69,8 +69,10 @@ std::vector<PersonTruth> labelPeople(const World& world, const cv::Mat& mask_lef
     t.pixels_left = left[i + 1].count;
     t.in_right = right[i + 1].count > 0;
     t.box_right = toRect(right[i + 1]);
-    t.amodal_left = amodalBox(world, i, 0);
-    t.amodal_right = amodalBox(world, i, 1);
+    if (amodal_boxes) {
+      t.amodal_left = amodalBox(world, i, 0);
+      t.amodal_right = amodalBox(world, i, 1);
+    }
 
     // Seen share of the skeleton: a point counts when its pixel shows this person (its own limbs
     // in front of it still count as seen).

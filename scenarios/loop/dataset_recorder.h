@@ -130,6 +130,7 @@ class DatasetRecorder : public RunObserver {
   // OutputError naming the file it could not write.
   void onFrame(const TickView& view) override;
   bool wantsRightMask() const override { return true; }
+  bool wantsAmodalBoxes() const override { return true; }
 
   // Waits for the frames being written, then writes the per-sequence files (MOT, OTB, seqinfo,
   // the completed manifest). Call after the run. Throws OutputError as onFrame() does.

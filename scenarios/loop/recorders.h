@@ -55,6 +55,7 @@ class SnapshotRecorder : public RunObserver {
   SnapshotRecorder(const std::filesystem::path& dir, double at_s);
   void onTick(const TickView& view) override;
   bool wantsRightMask() const override { return true; }
+  bool wantsAmodalBoxes() const override { return true; }
   bool written() const { return written_; }
 
  private:

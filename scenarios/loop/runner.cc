@@ -155,6 +155,7 @@ struct Runner::Impl {
   cv::Mat depth, depth_right, mask_left, mask_right;
   size_t next_event = 0;
   bool want_right_mask = false;
+  bool want_amodal_boxes = false;
   std::vector<LightEvent> events;
   bool tracker_started = false;
   Clock::time_point run_start;
@@ -249,7 +250,10 @@ void Runner::start() {
   s.result.ticks.reserve(s.tick_count);
   for (auto* o : observers_) o->onStart(spec_, s.world);
 
-  for (auto* o : observers_) s.want_right_mask = s.want_right_mask || o->wantsRightMask();
+  for (auto* o : observers_) {
+    s.want_right_mask = s.want_right_mask || o->wantsRightMask();
+    s.want_amodal_boxes = s.want_amodal_boxes || o->wantsAmodalBoxes();
+  }
   s.events = spec_.scene.light_events;
   std::sort(s.events.begin(), s.events.end(), [](auto& a, auto& b) { return a.at_s < b.at_s; });
   s.run_start = Clock::now();
@@ -314,7 +318,7 @@ bool Runner::sense() {
     t0 = Clock::now();
     instanceMaskFromDepth(world, 0, s.depth, s.mask_left);
     if (s.want_right_mask) instanceMaskFromDepth(world, 1, s.depth_right, s.mask_right);
-    rec.people = labelPeople(world, s.mask_left, s.mask_right);
+    rec.people = labelPeople(world, s.mask_left, s.mask_right, s.want_amodal_boxes);
     rec.target = s.target;
     const PersonTruth& target = rec.people[s.target];
     TargetTruth truth;

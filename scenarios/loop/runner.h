@@ -74,6 +74,9 @@ class RunObserver {
   // Whether this observer reads the right mask; the loop makes it (and reads the right depth
   // for it) only when some observer does.
   virtual bool wantsRightMask() const { return false; }
+  // Whether this observer reads the people's amodal boxes (PersonTruth::amodal_left/right); the
+  // loop makes them only when some observer does (with a crowd they are most of the labels' cost).
+  virtual bool wantsAmodalBoxes() const { return false; }
 };
 
 // Wall-clock cost of a run, per stage; never part of the deterministic outputs.

@@ -20,7 +20,8 @@ struct TickRecord {
   double t_s = 0;
   Eigen::Vector3d robot_W{0, 0, 0};     // x_m, y_m, yaw_rad of the robot base, world frame
   Odometry odom;
-  std::vector<PersonTruth> people;      // in scenario order
+  std::vector<PersonTruth> people;      // in scenario order; amodal boxes only where an observer
+                                        // wants them (RunObserver::wantsAmodalBoxes)
   int target = -1;                      // index into people
   bool tracker_ran = false;             // false while latency holds the first frames back
   TargetEstimate estimate;

@@ -172,6 +172,9 @@ TEST_F(Cli, SnapshotWritesImagesLabelsAndCalibration) {
     EXPECT_TRUE(fs::exists(dir_ / "snap" / f)) << f;
   const std::string labels = readFile(dir_ / "snap" / "labels.json");
   EXPECT_NE(labels.find("\"target\": true"), std::string::npos) << labels;
+  // The target stands in view: its amodal boxes are there (the loop makes them only on request).
+  EXPECT_EQ(labels.find("\"amodal_box_left\": null"), std::string::npos) << labels;
+  EXPECT_NE(labels.find("\"amodal_box_left\": ["), std::string::npos) << labels;
   const std::string calib = readFile(dir_ / "snap" / "calibration.yaml");
   for (const char* key : {"fx", "fy", "cx", "cy", "baseline", "width", "height"})
     EXPECT_NE(calib.find(key), std::string::npos) << key;

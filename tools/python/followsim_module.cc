@@ -313,6 +313,7 @@ class Loop {
       runner_.reset();
       range_.reset();
       runner_ = std::make_unique<Runner>(spec_, options);
+      runner_->addObserver(amodal_);
       runner_->start();
       runner_->sense();
       calibration_ = runner_->view().world.calibration();
@@ -456,6 +457,10 @@ class Loop {
   RunOptions options_;
   std::optional<std::uint64_t> seed_;
   bool depth_;
+  // info()'s people carry their amodal boxes.
+  struct WantsAmodalBoxes : RunObserver {
+    bool wantsAmodalBoxes() const override { return true; }
+  } amodal_;
   std::unique_ptr<Runner> runner_;
   StereoCalibration calibration_;
   std::unique_ptr<StereoRange> range_;  // for estimate actions without a position

@@ -98,6 +98,7 @@ struct LabelChecker : RunObserver {
   std::array<SideStats, 2> stats;
 
   bool wantsRightMask() const override { return true; }
+  bool wantsAmodalBoxes() const override { return true; }
   void onFrame(const TickView& view) override {
     const FrameLabels labels = frameLabels(view, 1);
     for (const Side& side : kSides) {

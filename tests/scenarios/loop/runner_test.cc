@@ -113,6 +113,30 @@ TEST(Runner, OnFrameComesBeforeTheEstimateAndOnTickAfterIt) {
   }
 }
 
+// The amodal boxes (costly with a crowd) are made only when some observer asks for them; the
+// rest of the labels always.
+TEST(Runner, AmodalBoxesAreMadeOnlyWhenAnObserverWantsThem) {
+  struct WantsAmodal : Recorder {
+    bool wantsAmodalBoxes() const override { return true; }
+  };
+  const ScenarioSpec spec = parseScenario(kScenario, "runner_test.yaml");
+  for (const bool wanted : {false, true}) {
+    Recorder plain;
+    WantsAmodal amodal;
+    Runner runner(spec, {});
+    runner.addObserver(wanted ? amodal : plain);
+    runner.run();
+    const Recorder& seen = wanted ? amodal : plain;
+    ASSERT_EQ(seen.ticks.size(), 31u);
+    for (const TickRecord& r : seen.ticks) {
+      const PersonTruth& target = r.people.at(r.target);
+      ASSERT_TRUE(target.in_left) << "tick " << r.index;
+      EXPECT_EQ(target.amodal_left.has_value(), wanted) << "tick " << r.index;
+      EXPECT_EQ(target.amodal_right.has_value(), wanted) << "tick " << r.index;
+    }
+  }
+}
+
 // Past its start the tracker runs on its own thread, beside the masks and labels of the same
 // tick: it must give what it gives in line, tick by tick (a tracker that read buffers being
 // written, or whose result came a tick late, would not).
