@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "sim/world.h"
+#include "tests/instrumented_build.h"
 
 namespace followsim {
 namespace {
@@ -148,6 +149,7 @@ TEST(LaserScannerCost, ThreeHundredSixtyBeamsAmongFortyPeopleTakeUnderAMilliseco
   const double ms = 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / kScans;
   RecordProperty("scan_ms", std::to_string(ms));
   std::printf("360-beam scan among 40 people: %.3f ms of CPU\n", ms);
+  if (test::kInstrumentedBuild) GTEST_SKIP() << test::kNoBudgetWhenInstrumented;
   EXPECT_LT(ms, 0.8);
 }
 

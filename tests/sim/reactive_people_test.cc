@@ -12,6 +12,7 @@
 
 #include "sim/mujoco_util.h"
 #include "sim/world.h"
+#include "tests/instrumented_build.h"
 
 namespace followsim {
 namespace {
@@ -200,6 +201,7 @@ TEST(ReactivePeopleCost, FortyWalkersInTheHallTakeWellUnderAMillisecondPerCamera
   const double step_ms = 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / kSteps;
   const double tick_ms = step_ms / (15 * ReactivePeople::kStepS);
   std::printf("40 walkers in the hall: %.3f ms CPU per model step, %.3f ms per 15 Hz camera tick\n", step_ms, tick_ms);
+  if (test::kInstrumentedBuild) GTEST_SKIP() << test::kNoBudgetWhenInstrumented;
   EXPECT_LT(tick_ms, 0.5);
 }
 
