@@ -21,10 +21,12 @@ constexpr double kArriveTolerance_m = 0.05;
 constexpr double kHeadingTolerance_rad = 0.1;
 constexpr double kCreepSpeed_mps = 0.15;
 constexpr double kArcStep_s = 0.05;         // footprint poses along a candidate arc
-constexpr double kHistorySpan_s = 1.5;      // scan history kept for the moving test
 constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as it walked this long
-constexpr int kMinMovingReturns = 3;        // moving returns in the way that make someone walking
 constexpr double kLostMaskGrowth_mps = 0.3; // and grows this fast, as where it is grows uncertain
+constexpr double kStandstill_mps = 0.05;    // slower than this, the robot stands (freeze timer)
+constexpr double kChord_s = 1.0;            // a candidate's velocity for the time to collision:
+                                            // along its chord over this long
+constexpr double kPersonMatch_m = 0.05;     // a return this near a person's extent is theirs
 
 using planar::num;
 using planar::rotation;
@@ -52,17 +54,10 @@ Eigen::Vector2d alongPath(const std::vector<Eigen::Vector2d>& path, double ahead
   return path.back();
 }
 
-// Distance from p to the polyline.
-double distanceToPath(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
-  double best = kInf;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Eigen::Vector2d a = path[i - 1], ab = path[i] - a;
-    const double l2 = ab.squaredNorm();
-    const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + t * ab - p).norm());
-  }
-  if (path.size() == 1) best = (path[0] - p).norm();
-  return best;
+// The robot's velocity (robot frame) holding (v, omega): along its chord over kChord_s.
+Eigen::Vector2d chordVelocity(double v, double omega) {
+  const double a = 0.5 * omega * kChord_s;
+  return {v * std::cos(a), v * std::sin(a)};
 }
 
 }  // namespace
@@ -84,13 +79,22 @@ std::vector<std::string> PathFollowerParams::validate() const {
   positive(crumb_reached_m, "crumb_reached_m");
   positive(lookahead_m, "lookahead_m");
   nonNegative(target_mask_m, "target_mask_m");
-  nonNegative(path_corridor_m, "path_corridor_m");
   nonNegative(yield_distance_m, "yield_distance_m");
-  positive(moving_window_s, "moving_window_s");
-  positive(moving_tolerance_m, "moving_tolerance_m");
+  nonNegative(yield_time_s, "yield_time_s");
+  nonNegative(person_radius_m, "person_radius_m");
+  nonNegative(person_inflation_m, "person_inflation_m");
+  nonNegative(pass_right_weight, "pass_right_weight");
+  positive(freeze_s, "freeze_s");
+  nonNegative(escape_s, "escape_s");
+  nonNegative(escape_speed_mps, "escape_speed_mps");
+  positive(people.link_m, "people.link_m");
+  positive(people.max_width_m, "people.max_width_m");
+  positive(people.range_m, "people.range_m");
+  positive(people.gate_m, "people.gate_m");
+  positive(people.forget_s, "people.forget_s");
+  positive(people.moving_mps, "people.moving_mps");
   positive(clearance_reward_m, "clearance_reward_m");
   if (horizon_s > 10) problems.push_back("horizon_s must be at most 10 (got " + num(horizon_s) + ")");
-  if (moving_window_s > 1) problems.push_back("moving_window_s must be at most 1 (got " + num(moving_window_s) + ")");
   if (v_samples < 2 || v_samples > 50) problems.push_back("v_samples must be in [2, 50] (got " + num(v_samples) + ")");
   if (omega_samples < 3 || omega_samples > 100)
     problems.push_back("omega_samples must be in [3, 100] (got " + num(omega_samples) + ")");
@@ -111,6 +115,7 @@ std::string PathFollower::modeName() const {
     case Mode::kFollowing: return "following";
     case Mode::kYielding: return "yielding";
     case Mode::kBlocked: return "blocked";
+    case Mode::kEscaping: return "escaping";
     case Mode::kGoingToLastSeen: return "going_to_last_seen";
     case Mode::kTurningToHeading: return "turning_to_heading";
     case Mode::kStopped: return "stopped";
@@ -180,71 +185,51 @@ VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O,
   return c;
 }
 
-// Whether the older scan saw through p_O (odometry frame): its beams towards p_O, and those either
-// side, reached beyond it by more than tolerance_m. A return there now is something that moved in;
-// a return the older scan could not see (behind something, round a corner) is not.
-bool seenFreeIn(const PlanarScan& older, const Eigen::Vector2d& p_O, double tolerance_m) {
-  const Eigen::Vector2d origin_O = Eigen::Vector2d(older.odom.x_m, older.odom.y_m) +
-                                   rotation(older.odom.yaw_rad) * Eigen::Vector2d(older.origin_forward_m, older.origin_left_m);
-  const Eigen::Vector2d r = p_O - origin_O;
-  const double dist = r.norm();
-  if (dist >= older.range_max_m || older.angle_step_rad <= 0) return false;
-  const double a = wrapAngle(std::atan2(r.y(), r.x()) - older.odom.yaw_rad - older.angle_min_rad);
-  const long n = static_cast<long>(older.ranges_m.size());
-  const double turn = 2 * std::numbers::pi / older.angle_step_rad;  // beams in a full circle
-  long i = std::lround((a < 0 ? a + 2 * std::numbers::pi : a) / older.angle_step_rad);
-  if (i >= n && std::lround(turn) == n) i -= n;  // a full circle wraps
-  if (i < 0 || i >= n) return false;
-  for (long j = i - 1; j <= i + 1; ++j) {
-    long k = j;
-    if (std::lround(turn) == n) k = (j + n) % n;
-    if (k < 0 || k >= n) continue;
-    if (!(older.ranges_m[k] > dist + tolerance_m)) return false;
-  }
-  return true;
-}
-
 void PathFollower::readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R,
                             double target_mask_m) {
   points_R_.clear();
-  moving_.clear();
+  person_.clear();
+  walkers_.clear();
   if (scan.empty()) return;
   const bool fresh = scan.stamp_s != last_scan_stamp_s_;
   last_scan_stamp_s_ = scan.stamp_s;
-  // The older scan to compare with: the newest at least moving_window_s older than this one.
-  const PlanarScan* older = nullptr;
-  for (const auto& h : history_)
-    if (h.stamp_s <= scan.stamp_s - params_.moving_window_s + 1e-9) older = &h;
-  const Eigen::Matrix2d R_OS = rotation(scan.odom.yaw_rad);
-  const Eigen::Vector2d p_OS(scan.odom.x_m, scan.odom.y_m);
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     if (!scan.hit(i)) continue;
-    const Eigen::Vector2d p_then = scan.point_R(i);
-    const Eigen::Vector2d p_R = moveWithOdometry(p_then, scan.odom, odom);
+    const Eigen::Vector2d p_R = moveWithOdometry(scan.point_R(i), scan.odom, odom);
     if (target_R && (p_R - *target_R).norm() < target_mask_m) continue;
-    const bool moves = older && p_R.norm() < params_.yield_distance_m + params_.half_length_m &&
-                       seenFreeIn(*older, p_OS + R_OS * p_then, params_.moving_tolerance_m);
     points_R_.push_back(p_R);
-    moving_.push_back(moves);
   }
+  const Eigen::Matrix2d R_OR = rotation(odom.yaw_rad), R_RO = R_OR.transpose();
+  const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
   if (fresh) {
-    history_.push_back(scan);
-    while (!history_.empty() && history_.front().stamp_s < scan.stamp_s - kHistorySpan_s) history_.pop_front();
+    std::vector<Eigen::Vector2d> points_O;
+    points_O.reserve(points_R_.size());
+    for (const auto& p : points_R_) points_O.push_back(p_OR + R_OR * p);
+    people_.update(scan.stamp_s, points_O, p_OR);
+  }
+  // A return within a person's extent is theirs (a scan reused between fresh ones included).
+  person_.assign(points_R_.size(), 0);
+  for (const auto& q : people_.people()) {
+    const Eigen::Vector2d q_R = R_RO * (q.p_O - p_OR);
+    for (std::size_t i = 0; i < points_R_.size(); ++i)
+      if ((points_R_[i] - q_R).norm() <= q.radius_m + kPersonMatch_m) person_[i] = 1;
+    if (q.moving && q_R.norm() <= params_.yield_distance_m) walkers_.push_back({q_R, R_RO * q.v_O});
   }
 }
 
-double PathFollower::timeToTouch(double v, double omega, double clearance_m) const {
+double PathFollower::timeToTouch(double v, double omega, double clearance_m, bool inflate) const {
+  const double grow = inflate ? params_.person_inflation_m : 0.0;
   const double hl = params_.half_length_m + clearance_m, hw = params_.half_width_m + clearance_m;
-  const double reach2 = hl * hl + hw * hw;
+  const double reach2 = (hl + grow) * (hl + grow) + (hw + grow) * (hw + grow);
   const int steps = static_cast<int>(std::ceil(params_.horizon_s / kArcStep_s));
   double x = 0, y = 0, th = 0;
   for (int k = 0; k <= steps; ++k) {
     const double c = std::cos(th), s = std::sin(th);
-    for (const auto& p : points_R_) {
-      const double dx = p.x() - x, dy = p.y() - y;
+    for (std::size_t i = 0; i < points_R_.size(); ++i) {
+      const double dx = points_R_[i].x() - x, dy = points_R_[i].y() - y;
       if (dx * dx + dy * dy > reach2) continue;
-      const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-      if (std::abs(lx) <= hl && std::abs(ly) <= hw) return k * kArcStep_s;
+      const double lx = c * dx + s * dy, ly = -s * dx + c * dy, g = person_[i] ? grow : 0.0;
+      if (std::abs(lx) <= hl + g && std::abs(ly) <= hw + g) return k * kArcStep_s;
     }
     // Exact arc (or straight line) to the next pose.
     if (std::abs(omega) < 1e-6) {
@@ -287,15 +272,43 @@ double PathFollower::clearanceAlong(double v, double omega) const {
       x = v / omega * std::sin(omega * t);
       y = v / omega * (1 - std::cos(omega * t));
     }
-    for (const auto& p : points_R_) {
-      const double d = std::hypot(p.x() - x, p.y() - y) - params_.half_width_m;
+    for (std::size_t i = 0; i < points_R_.size(); ++i) {
+      const double d = std::hypot(points_R_[i].x() - x, points_R_[i].y() - y) - params_.half_width_m -
+                       (person_[i] ? params_.person_inflation_m : 0.0);
       best = std::min(best, std::max(0.0, d));
     }
   }
   return best;
 }
 
-VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s) {
+double PathFollower::timeToConflict(double v, double omega) const {
+  if (v <= 0 || walkers_.empty()) return kInf;
+  const double reach = std::hypot(params_.half_length_m, params_.half_width_m) + params_.person_radius_m +
+                       params_.clearance_m;
+  const Eigen::Vector2d v_R = chordVelocity(v, omega);
+  double first = kInf;
+  for (const auto& w : walkers_) {
+    const double moving = timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach);
+    if (moving < params_.yield_time_s && moving < timeToCollision(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), w.p_R, w.v_R, reach))
+      first = std::min(first, moving);
+  }
+  return first;
+}
+
+bool PathFollower::conflictIsOncoming(double v, double omega) const {
+  if (v <= 0) return false;
+  const double reach = std::hypot(params_.half_length_m, params_.half_width_m) + params_.person_radius_m +
+                       params_.clearance_m;
+  const Eigen::Vector2d v_R = chordVelocity(v, omega);
+  for (const auto& w : walkers_) {
+    const double moving = timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach);
+    // Towards the robot: walking against its heading more than across it.
+    if (moving < params_.yield_time_s && w.v_R.x() < -std::abs(w.v_R.y())) return true;
+  }
+  return false;
+}
+
+VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s, bool escaping) {
   const FollowerParams& f = params_.follower;
   const double dv = f.max_accel_mps2 * dt_s, dw = f.max_alpha_radps2 * dt_s;
   const double v_lo = std::max(-f.max_reverse_mps, last_cmd_.v_mps - dv), v_hi = std::min(f.max_speed_mps, last_cmd_.v_mps + dv);
@@ -304,7 +317,10 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
   // The law's own command within the window (what the plain limits would give), then the window's grid.
   const VelocityCommand own{std::clamp(preferred.v_mps, v_lo, std::max(v_lo, v_hi)),
                             std::clamp(preferred.omega_radps, w_lo, std::max(w_lo, w_hi))};
-  if (points_R_.empty()) return own;
+  const bool yield = !escaping && timeToConflict(own.v_mps, own.omega_radps) < kInf;
+  if (points_R_.empty() && !yield) return own;
+  // Past someone oncoming (or out of a freeze), turning right scores.
+  const double right = escaping || (yield && conflictIsOncoming(own.v_mps, own.omega_radps)) ? params_.pass_right_weight : 0.0;
   std::vector<VelocityCommand> candidates{own};
   const double v_top = std::min(v_hi, std::max(v_lo, preferred.v_mps));  // never faster than the law
   for (int i = 0; i < params_.v_samples; ++i) {
@@ -312,25 +328,41 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
     for (int j = 0; j < params_.omega_samples; ++j)
       candidates.push_back({v, w_lo + (w_hi - w_lo) * j / (params_.omega_samples - 1)});
   }
-  // With the grown footprint first; when nothing keeps that clear (the robot is already nearer
-  // than clearance_m to something), with the bare one, so that it can still get away.
-  for (const double clearance : {params_.clearance_m, 0.0}) {
+  if (yield && v_lo < 0 && v_top > 0) candidates.push_back({0, own.omega_radps});  // standing never conflicts
+  // With the grown footprint and people's bodies first; when nothing keeps that clear (the robot
+  // is already that near something), without the bodies, then with the bare footprint, so that
+  // it can still get away. At each level, the best command that conflicts with nobody walking;
+  // when every one does, the slowest (braking as hard as the window allows).
+  struct Level {
+    double clearance;
+    bool inflate;
+  };
+  const Level levels[] = {{params_.clearance_m, true}, {params_.clearance_m, false}, {0.0, false}};
+  for (const Level& level : levels) {
     double best_score = -kInf;
-    bool found = false;
+    bool found = false, conflicted = true;
     VelocityCommand best{0, 0};
     for (const auto& c : candidates) {
-      if (!canStopBefore(c.v_mps, c.omega_radps, timeToTouch(c.v_mps, c.omega_radps, clearance))) continue;
-      const double score = -std::abs(c.v_mps - preferred.v_mps) / f.max_speed_mps -
-                           std::abs(c.omega_radps - preferred.omega_radps) / f.max_omega_radps +
-                           0.5 * clearanceAlong(c.v_mps, c.omega_radps) / params_.clearance_reward_m;
-      if (score > best_score) {
+      if (!canStopBefore(c.v_mps, c.omega_radps, timeToTouch(c.v_mps, c.omega_radps, level.clearance, level.inflate)))
+        continue;
+      const bool conflicts = yield && timeToConflict(c.v_mps, c.omega_radps) < kInf;
+      if (found && conflicts && !conflicted) continue;
+      double score = -std::abs(c.v_mps - preferred.v_mps) / f.max_speed_mps -
+                     std::abs(c.omega_radps - preferred.omega_radps) / f.max_omega_radps +
+                     0.5 * clearanceAlong(c.v_mps, c.omega_radps) / params_.clearance_reward_m -
+                     right * c.omega_radps / f.max_omega_radps;
+      if (conflicts) score = -c.v_mps;  // all conflict so far: the slowest
+      if (!found || (conflicted && !conflicts) || score > best_score) {
         best_score = score;
         best = c;
         found = true;
+        conflicted = conflicts;
       }
     }
-    if (found) return best;
-    if (params_.clearance_m == 0) break;
+    if (found) {
+      if (yield) mode_ = Mode::kYielding;
+      return best;
+    }
   }
   mode_ = Mode::kBlocked;
   return {std::clamp(0.0, v_lo, std::max(v_lo, v_hi)), 0};
@@ -390,22 +422,13 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
   }
 
   mode_ = behaviour_;  // yielding or blocked below say so for this step only
-  // Someone walking in the way: no forward motion until they have passed.
-  // A person is several returns (legs are some 0.12 m across): one alone is taken for noise.
-  if (preferred.v_mps > 0 && path_O.size() >= 2) {
-    const Eigen::Matrix2d R_OR = rotation(odom.yaw_rad);
-    int in_the_way = 0;
-    for (std::size_t i = 0; i < points_R_.size() && in_the_way < kMinMovingReturns; ++i) {
-      if (!moving_[i] || points_R_[i].x() <= 0 || points_R_[i].norm() > params_.yield_distance_m) continue;
-      if (distanceToPath(path_O, p_OR + R_OR * points_R_[i]) <= params_.path_corridor_m) ++in_the_way;
-    }
-    if (in_the_way >= kMinMovingReturns) {
-      preferred.v_mps = 0;
-      mode_ = Mode::kYielding;
-    }
+  // Out of a freeze: standing, yielding or blocked, for freeze_s while the law wants to go on.
+  const bool escaping = t_s_ < escape_until_s_;
+  if (escaping) {
+    mode_ = Mode::kEscaping;
+    preferred.v_mps = std::min(preferred.v_mps, params_.escape_speed_mps);
   }
-
-  VelocityCommand cmd = plan(preferred, dt_s);
+  VelocityCommand cmd = plan(preferred, dt_s, escaping);
   // The hard stop: whatever was chosen, no forward motion onto a return within braking distance.
   if (cmd.v_mps > 0 && !points_R_.empty() && !canStopBefore(cmd.v_mps, 0, timeToTouch(cmd.v_mps, cmd.omega_radps, 0))) {
     cmd.v_mps = 0;
@@ -417,6 +440,13 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     const double s = f.safety_distance_m, slow = f.slow_distance_m, d = target.p_RT.norm();
     const double ramp = slow > s ? std::clamp((d - s) / (slow - s), 0.0, 1.0) : (d > s ? 1 : 0);
     cmd.v_mps = std::min(cmd.v_mps, f.max_speed_mps * ramp);
+  }
+  const bool stuck = (mode_ == Mode::kYielding || mode_ == Mode::kBlocked) && preferred.v_mps > 0 &&
+                     std::abs(odom.v_mps) < kStandstill_mps;
+  stalled_s_ = stuck ? stalled_s_ + dt_s : 0.0;
+  if (stalled_s_ >= params_.freeze_s - 1e-9) {
+    escape_until_s_ = t_s_ + params_.escape_s;
+    stalled_s_ = 0;
   }
   last_cmd_ = cmd;
   return cmd;

@@ -20,11 +20,26 @@
 //   for clearance below clearance_reward_m. None admissible: stop.
 // - People: returns within target_mask_m of the target's estimate are the target (the distance
 //   law keeps off it; while the target is lost, of where it would be by now, the mask growing).
-//   A return within path_corridor_m of the path ahead and nearer than yield_distance_m where the
-//   scan of moving_window_s earlier saw free space (its beams there reached more than
-//   moving_tolerance_m beyond: the odometry frame's free-space test, so that what the robot only
-//   now sees round a corner does not count) is someone walking in the way: the robot yields (no
-//   forward motion) until they have gone. Standing people are obstacles like any other.
+//   The other returns go to ScanPeople (control/scan_people.h): narrow clusters tracked from scan
+//   to scan, with a velocity from the scan alone (no ground truth, whatever the tracker).
+//   - Body: a person's returns are their shins; to the planner they count person_inflation_m
+//     nearer (arms and body reach beyond the legs), so it keeps a real gap.
+//   - Yield by time to collision (Karamouzas, Skinner & Guy 2014): a candidate command conflicts
+//     with a walking person nearer than yield_distance_m when, both holding their velocities,
+//     the robot's disc (the footprint's half diagonal) would come within person_radius_m +
+//     clearance_m of theirs within yield_time_s, and sooner than were the robot to stand still
+//     (so one walking into a standing robot, walking away, or passing beside is no reason to
+//     stop). The planner takes the best command that conflicts with nobody (turning aside, or
+//     slowing to a stop: standing never conflicts); mode `yielding` when the law's own command
+//     conflicted. Someone standing is an obstacle like any other.
+//   - Pass on the right (the convention HuNavSim and SEAN's pedestrians keep, and the social
+//     force's own right bias, sim/social_force.h): when the conflict is with someone coming
+//     towards the robot, turning right earns pass_right_weight, so the two step aside the same
+//     way instead of mirroring each other.
+//   - Out of a freeze (the "freezing robot", Trautman & Krause 2010): after freeze_s yielding or
+//     blocked at a standstill while the law wants to go on, it creeps on for escape_s at no more
+//     than escape_speed_mps, with no yielding, turning right where it can, the footprint and the
+//     hard stop still in force.
 // - Hard stop: whatever was chosen, forward motion is zeroed (even against max_accel) when its
 //   arc touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
 // - Target lost: it drives along the path to last_seen_stop_m short of where the target was last
@@ -37,6 +52,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/scan_people.h"
 #include "control/target_velocity.h"
 #include "control/follower.h"
 
@@ -54,10 +70,15 @@ struct PathFollowerParams {
   double lookahead_m = 0.8;
   double target_mask_m = 0.6;       // scan returns this near the target's estimate are the target
                                     // (its pelvis: a stride puts the feet 0.4 m from it)
-  double path_corridor_m = 0.6;     // returns this near the path ahead are in the robot's way
-  double yield_distance_m = 2.0;    // someone walking in the way nearer than this: yield
-  double moving_window_s = 0.4;     // a return is compared with the scan this much older
-  double moving_tolerance_m = 0.15; // the older beams reached this far beyond a return: moving
+  double yield_distance_m = 2.0;    // yield only to people this near (centre to base origin)
+  double yield_time_s = 2.0;        // yield to a time to collision below this
+  double person_radius_m = 0.25;    // a person's body round their legs' centre (time to collision)
+  double person_inflation_m = 0.2;  // a person's returns count this much nearer to the planner
+  double pass_right_weight = 0.3;   // score for turning right (full rate) past someone oncoming
+  double freeze_s = 3.0;            // standing this long yielding or blocked: creep on
+  double escape_s = 2.0;            // for this long
+  double escape_speed_mps = 0.3;    // at most this fast
+  ScanPeopleParams people;          // clusters and tracks (control/scan_people.h)
   double clearance_reward_m = 0.5;  // clearance beyond this earns nothing more
   int v_samples = 5;                // speeds sampled across the dynamic window
   int omega_samples = 11;           // yaw rates sampled across it
@@ -67,14 +88,14 @@ struct PathFollowerParams {
 
 class PathFollower : public Controller {
  public:
-  enum class Mode { kFollowing, kYielding, kBlocked, kGoingToLastSeen, kTurningToHeading, kStopped };
+  enum class Mode { kFollowing, kYielding, kBlocked, kEscaping, kGoingToLastSeen, kTurningToHeading, kStopped };
 
   // Throws std::invalid_argument listing every problem when params.validate() is not empty.
   explicit PathFollower(const PathFollowerParams& params);
 
   std::string name() const override { return "path_follower"; }
   // following, yielding (someone walking in the way), blocked (no admissible arc, or a hard
-  // stop), going_to_last_seen, turning_to_heading, stopped.
+  // stop), escaping (creeping out of a freeze), going_to_last_seen, turning_to_heading, stopped.
   std::string modeName() const override;
   Mode mode() const { return mode_; }
   // The breadcrumbs, odometry frame, oldest first.
@@ -94,16 +115,22 @@ class PathFollower : public Controller {
   // What the speed and heading law asks for (before the planner and the limits).
   VelocityCommand wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
                          const Eigen::Vector2d& p_RT) const;
-  // The obstacle returns in the robot frame now; marks which move; updates the scan history.
-  // Returns within target_mask_m of target_R (when given) are the target's and left out.
+  // The obstacle returns in the robot frame now, and the people among them (fresh scans update
+  // the tracks). Returns within target_mask_m of target_R (when given) are the target's and left out.
   void readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R, double target_mask_m);
-  // Time (s) the robot holds (v, omega) before its footprint grown by clearance_m touches a return;
-  // 0 when it touches now, infinity when not within horizon_s.
-  double timeToTouch(double v, double omega, double clearance_m) const;
+  // Time (s) the robot holds (v, omega) before its footprint grown by clearance_m (and, with
+  // inflate, people's returns by person_inflation_m) touches a return; 0 when it touches now,
+  // infinity when not within horizon_s.
+  double timeToTouch(double v, double omega, double clearance_m, bool inflate = false) const;
+  // The earliest time to collision of (v, omega) with a walking person it would meet sooner than
+  // standing still would; infinity when none.
+  double timeToConflict(double v, double omega) const;
+  // Whether someone walking towards the robot is among those (v, omega) conflicts with.
+  bool conflictIsOncoming(double v, double omega) const;
   // Whether braking from (v, omega) at the limits ends before a touch at t_touch, stop_margin_m short.
   bool canStopBefore(double v, double omega, double t_touch) const;
   double clearanceAlong(double v, double omega) const;
-  VelocityCommand plan(const VelocityCommand& preferred, double dt_s);
+  VelocityCommand plan(const VelocityCommand& preferred, double dt_s, bool escaping);
 
   PathFollowerParams params_;
   Mode behaviour_ = Mode::kStopped;  // following, going_to_last_seen, turning_to_heading, stopped
@@ -117,11 +144,17 @@ class PathFollower : public Controller {
   double last_seen_s_ = 0;
   double lost_at_s_ = 0;
   double heading_goal_rad_ = 0;
-  // This step's scan returns, robot frame, and whether each is someone moving.
+  // This step's scan returns, robot frame, and whether each is a person's.
   std::vector<Eigen::Vector2d> points_R_;
-  std::vector<char> moving_;
-  std::deque<PlanarScan> history_;  // the last kHistorySpan_s of scans, for the moving test
+  std::vector<char> person_;
+  ScanPeople people_;
+  struct Walker {
+    Eigen::Vector2d p_R, v_R;  // robot frame now
+  };
+  std::vector<Walker> walkers_;  // the moving people, robot frame
   double last_scan_stamp_s_ = -1;
+  double stalled_s_ = 0;          // standing, yielding or blocked, while the law wants to go
+  double escape_until_s_ = -1;
 };
 
 }  // namespace followsim
