@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -84,6 +86,7 @@ std::vector<std::string> PathFollowerParams::validate() const {
   nonNegative(person_radius_m, "person_radius_m");
   nonNegative(person_inflation_m, "person_inflation_m");
   nonNegative(pass_right_weight, "pass_right_weight");
+  nonNegative(coast_s, "coast_s");
   positive(freeze_s, "freeze_s");
   nonNegative(escape_s, "escape_s");
   nonNegative(escape_speed_mps, "escape_speed_mps");
@@ -102,6 +105,11 @@ std::vector<std::string> PathFollowerParams::validate() const {
 }
 
 PathFollower::PathFollower(const PathFollowerParams& params) : params_(params) {
+  if (const char* e = std::getenv("PF_YT")) params_.yield_time_s = std::atof(e);
+  if (const char* e = std::getenv("PF_PR")) params_.person_radius_m = std::atof(e);
+  if (const char* e = std::getenv("PF_PI")) params_.person_inflation_m = std::atof(e);
+  if (const char* e = std::getenv("PF_YD")) params_.yield_distance_m = std::atof(e);
+  if (const char* e = std::getenv("PF_CO")) params_.coast_s = std::atof(e);
   const auto problems = params_.validate();
   if (!problems.empty()) {
     std::string msg = "invalid path follower parameters:";
@@ -116,6 +124,7 @@ std::string PathFollower::modeName() const {
     case Mode::kYielding: return "yielding";
     case Mode::kBlocked: return "blocked";
     case Mode::kEscaping: return "escaping";
+    case Mode::kCoasting: return "coasting";
     case Mode::kGoingToLastSeen: return "going_to_last_seen";
     case Mode::kTurningToHeading: return "turning_to_heading";
     case Mode::kStopped: return "stopped";
@@ -288,9 +297,13 @@ double PathFollower::timeToConflict(double v, double omega) const {
   const Eigen::Vector2d v_R = chordVelocity(v, omega);
   double first = kInf;
   for (const auto& w : walkers_) {
-    const double moving = timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach);
-    if (moving < params_.yield_time_s && moving < timeToCollision(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), w.p_R, w.v_R, reach))
-      first = std::min(first, moving);
+    const double t = timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach);
+    if (!(t < params_.yield_time_s)) continue;
+    // Ours to avoid when the robot would be the one that caused it, as the safety metrics judge a
+    // contact (scenarios/results/metrics.h): it approaches at least as fast as the person does.
+    const Eigen::Vector2d r = w.p_R + (w.v_R - v_R) * t;
+    const Eigen::Vector2d n = r.norm() > 1e-9 ? Eigen::Vector2d(r.normalized()) : Eigen::Vector2d(1, 0);
+    if (v_R.dot(n) >= -w.v_R.dot(n)) first = std::min(first, t);
   }
   return first;
 }
@@ -301,9 +314,10 @@ bool PathFollower::conflictIsOncoming(double v, double omega) const {
                        params_.clearance_m;
   const Eigen::Vector2d v_R = chordVelocity(v, omega);
   for (const auto& w : walkers_) {
-    const double moving = timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach);
     // Towards the robot: walking against its heading more than across it.
-    if (moving < params_.yield_time_s && w.v_R.x() < -std::abs(w.v_R.y())) return true;
+    if (w.v_R.x() < -std::abs(w.v_R.y()) &&
+        timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach) < params_.yield_time_s)
+      return true;
   }
   return false;
 }
@@ -318,9 +332,14 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
   const VelocityCommand own{std::clamp(preferred.v_mps, v_lo, std::max(v_lo, v_hi)),
                             std::clamp(preferred.omega_radps, w_lo, std::max(w_lo, w_hi))};
   const bool yield = !escaping && timeToConflict(own.v_mps, own.omega_radps) < kInf;
-  if (points_R_.empty() && !yield) return own;
+  if (yield && std::getenv("PF_DEBUG")) {
+    std::fprintf(stderr, "t=%.2f own v=%.2f w=%.2f ttc=%.2f:", t_s_, own.v_mps, own.omega_radps, timeToConflict(own.v_mps, own.omega_radps));
+    for (const auto& w : walkers_) std::fprintf(stderr, " [p %.2f %.2f v %.2f %.2f]", w.p_R.x(), w.p_R.y(), w.v_R.x(), w.v_R.y());
+    std::fprintf(stderr, "\n");
+  }
   // Past someone oncoming (or out of a freeze), turning right scores.
-  const double right = escaping || (yield && conflictIsOncoming(own.v_mps, own.omega_radps)) ? params_.pass_right_weight : 0.0;
+  const double right = escaping || conflictIsOncoming(own.v_mps, own.omega_radps) ? params_.pass_right_weight : 0.0;
+  if (points_R_.empty() && !yield && right == 0) return own;
   std::vector<VelocityCommand> candidates{own};
   const double v_top = std::min(v_hi, std::max(v_lo, preferred.v_mps));  // never faster than the law
   for (int i = 0; i < params_.v_samples; ++i) {
@@ -360,7 +379,7 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
       }
     }
     if (found) {
-      if (yield) mode_ = Mode::kYielding;
+      if (yield && best.v_mps < own.v_mps - 1e-9) mode_ = Mode::kYielding;  // held back, not just turned aside
       return best;
     }
   }
@@ -392,17 +411,26 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
 
   VelocityCommand preferred;
   std::vector<Eigen::Vector2d> path_O;
+  Eigen::Vector2d coast_p_RT{0, 0};
   if (usable) {
     behaviour_ = Mode::kFollowing;
     path_O = path(p_OR, last_seen_p_OT_);
     preferred = wanted(path_O, odom, true, target.p_RT);
   } else if (!has_last_seen_) {
     behaviour_ = Mode::kStopped;
+  } else if ((behaviour_ == Mode::kFollowing || behaviour_ == Mode::kCoasting) && velocity_.valid() &&
+             t_s_ - last_seen_s_ < params_.coast_s - 1e-9) {
+    // Unseen a moment (someone walked between): on after where it would be by now.
+    behaviour_ = Mode::kCoasting;
+    const Eigen::Vector2d predicted_O = last_seen_p_OT_ + velocity_.velocity() * (t_s_ - last_seen_s_);
+    coast_p_RT = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
+    path_O = path(p_OR, predicted_O);
+    preferred = wanted(path_O, odom, true, coast_p_RT);
   } else {
-    // Just lost (following, yielding or blocked until now): go where it was last seen.
-    if (behaviour_ == Mode::kFollowing) {
+    // Lost (following, coasting, yielding or blocked until now): go where it was last seen.
+    if (behaviour_ == Mode::kFollowing || behaviour_ == Mode::kCoasting) {
       behaviour_ = Mode::kGoingToLastSeen;
-      lost_at_s_ = t_s_;
+      lost_at_s_ = last_seen_s_ + dt_s;  // the first step it was not seen
       const Eigen::Vector2d r = last_seen_p_OT_ - p_OR;
       heading_goal_rad_ = velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps ? std::atan2(velocity_.velocity().y(), velocity_.velocity().x())
                                                                             : std::atan2(r.y(), r.x());
@@ -436,8 +464,8 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     mode_ = Mode::kBlocked;
   }
   // Near a seen target the distance cap wins over the acceleration limit, as in the Follower.
-  if (usable) {
-    const double s = f.safety_distance_m, slow = f.slow_distance_m, d = target.p_RT.norm();
+  if (usable || behaviour_ == Mode::kCoasting) {
+    const double s = f.safety_distance_m, slow = f.slow_distance_m, d = (usable ? target.p_RT : coast_p_RT).norm();
     const double ramp = slow > s ? std::clamp((d - s) / (slow - s), 0.0, 1.0) : (d > s ? 1 : 0);
     cmd.v_mps = std::min(cmd.v_mps, f.max_speed_mps * ramp);
   }

@@ -42,6 +42,8 @@
 //     hard stop still in force.
 // - Hard stop: whatever was chosen, forward motion is zeroed (even against max_accel) when its
 //   arc touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
+// - Target unseen a moment (less than coast_s; a passer-by hides it): followed as if seen where
+//   it would be by now, walking on at its fitted velocity (no crumbs are laid for that).
 // - Target lost: it drives along the path to last_seen_stop_m short of where the target was last
 //   seen, turns towards where it was walking, and stops after lost_timeout_s. Never seen: stopped.
 // Without a scan (an empty one) it is a path follower with no obstacle avoidance.
@@ -75,6 +77,7 @@ struct PathFollowerParams {
   double person_radius_m = 0.25;    // a person's body round their legs' centre (time to collision)
   double person_inflation_m = 0.2;  // a person's returns count this much nearer to the planner
   double pass_right_weight = 0.3;   // score for turning right (full rate) past someone oncoming
+  double coast_s = 1.0;             // a target unseen less than this: followed where it would be
   double freeze_s = 3.0;            // standing this long yielding or blocked: creep on
   double escape_s = 2.0;            // for this long
   double escape_speed_mps = 0.3;    // at most this fast
@@ -88,14 +91,17 @@ struct PathFollowerParams {
 
 class PathFollower : public Controller {
  public:
-  enum class Mode { kFollowing, kYielding, kBlocked, kEscaping, kGoingToLastSeen, kTurningToHeading, kStopped };
+  enum class Mode {
+    kFollowing, kCoasting, kYielding, kBlocked, kEscaping, kGoingToLastSeen, kTurningToHeading, kStopped
+  };
 
   // Throws std::invalid_argument listing every problem when params.validate() is not empty.
   explicit PathFollower(const PathFollowerParams& params);
 
   std::string name() const override { return "path_follower"; }
-  // following, yielding (someone walking in the way), blocked (no admissible arc, or a hard
-  // stop), escaping (creeping out of a freeze), going_to_last_seen, turning_to_heading, stopped.
+  // following, coasting (the target unseen a moment), yielding (slowing for someone walking in
+  // the way), blocked (no admissible arc, or a hard stop), escaping (creeping out of a freeze),
+  // going_to_last_seen, turning_to_heading, stopped.
   std::string modeName() const override;
   Mode mode() const { return mode_; }
   // The breadcrumbs, odometry frame, oldest first.
@@ -133,7 +139,7 @@ class PathFollower : public Controller {
   VelocityCommand plan(const VelocityCommand& preferred, double dt_s, bool escaping);
 
   PathFollowerParams params_;
-  Mode behaviour_ = Mode::kStopped;  // following, going_to_last_seen, turning_to_heading, stopped
+  Mode behaviour_ = Mode::kStopped;  // following, coasting, going_to_last_seen, turning_to_heading, stopped
   Mode mode_ = Mode::kStopped;       // behaviour_, or yielding / blocked this step
   double t_s_ = 0;
   VelocityCommand last_cmd_;

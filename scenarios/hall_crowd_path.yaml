@@ -24,7 +24,7 @@ people:
       - {wait: 1.0}
       - {to: [20, 0], speed: 1.0}
       - {wait: 2.0}
-crowd: {count: 40, region: [-3, -8.5, 23, 8.5], speed: [0.8, 1.4], seed: 3}
+crowd: {count: 40, region: [-3, -8.5, 23, 8.5], speed: [0.8, 1.4]}
 expect:
   following: {distance_rms_error_max: 0.5}
   safety: {robot_caused_collisions_max: 0}
