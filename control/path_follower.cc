@@ -3,8 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -29,6 +27,7 @@ constexpr double kStandstill_mps = 0.05;    // slower than this, the robot stand
 constexpr double kChord_s = 1.0;            // a candidate's velocity for the time to collision:
                                             // along its chord over this long
 constexpr double kPersonMatch_m = 0.05;     // a return this near a person's extent is theirs
+constexpr double kEscapeAim_rad = std::numbers::pi / 3;  // out of a freeze, aim this far right of the path
 
 using planar::num;
 using planar::rotation;
@@ -55,6 +54,9 @@ Eigen::Vector2d alongPath(const std::vector<Eigen::Vector2d>& path, double ahead
   }
   return path.back();
 }
+
+// Walking towards the robot (robot frame velocity): against its heading more than across it.
+bool oncoming(const auto& walker) { return walker.v_R.x() < -std::abs(walker.v_R.y()); }
 
 // The robot's velocity (robot frame) holding (v, omega): along its chord over kChord_s.
 Eigen::Vector2d chordVelocity(double v, double omega) {
@@ -105,11 +107,6 @@ std::vector<std::string> PathFollowerParams::validate() const {
 }
 
 PathFollower::PathFollower(const PathFollowerParams& params) : params_(params) {
-  if (const char* e = std::getenv("PF_YT")) params_.yield_time_s = std::atof(e);
-  if (const char* e = std::getenv("PF_PR")) params_.person_radius_m = std::atof(e);
-  if (const char* e = std::getenv("PF_PI")) params_.person_inflation_m = std::atof(e);
-  if (const char* e = std::getenv("PF_YD")) params_.yield_distance_m = std::atof(e);
-  if (const char* e = std::getenv("PF_CO")) params_.coast_s = std::atof(e);
   const auto problems = params_.validate();
   if (!problems.empty()) {
     std::string msg = "invalid path follower parameters:";
@@ -314,8 +311,7 @@ bool PathFollower::conflictIsOncoming(double v, double omega) const {
                        params_.clearance_m;
   const Eigen::Vector2d v_R = chordVelocity(v, omega);
   for (const auto& w : walkers_) {
-    // Towards the robot: walking against its heading more than across it.
-    if (w.v_R.x() < -std::abs(w.v_R.y()) &&
+    if (oncoming(w) &&
         timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach) < params_.yield_time_s)
       return true;
   }
@@ -332,11 +328,6 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
   const VelocityCommand own{std::clamp(preferred.v_mps, v_lo, std::max(v_lo, v_hi)),
                             std::clamp(preferred.omega_radps, w_lo, std::max(w_lo, w_hi))};
   const bool yield = !escaping && timeToConflict(own.v_mps, own.omega_radps) < kInf;
-  if (yield && std::getenv("PF_DEBUG")) {
-    std::fprintf(stderr, "t=%.2f own v=%.2f w=%.2f ttc=%.2f:", t_s_, own.v_mps, own.omega_radps, timeToConflict(own.v_mps, own.omega_radps));
-    for (const auto& w : walkers_) std::fprintf(stderr, " [p %.2f %.2f v %.2f %.2f]", w.p_R.x(), w.p_R.y(), w.v_R.x(), w.v_R.y());
-    std::fprintf(stderr, "\n");
-  }
   // Past someone oncoming (or out of a freeze), turning right scores.
   const double right = escaping || conflictIsOncoming(own.v_mps, own.omega_radps) ? params_.pass_right_weight : 0.0;
   if (points_R_.empty() && !yield && right == 0) return own;
@@ -370,7 +361,8 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
                      std::abs(c.omega_radps - preferred.omega_radps) / f.max_omega_radps +
                      0.5 * clearanceAlong(c.v_mps, c.omega_radps) / params_.clearance_reward_m -
                      right * c.omega_radps / f.max_omega_radps;
-      if (conflicts) score = -c.v_mps;  // all conflict so far: the slowest
+      // All conflict so far: the one that leaves the most time, then the slowest.
+      if (conflicts) score = timeToConflict(c.v_mps, c.omega_radps) - 0.1 * c.v_mps - right * c.omega_radps / f.max_omega_radps;
       if (!found || (conflicted && !conflicts) || score > best_score) {
         best_score = score;
         best = c;
@@ -455,6 +447,7 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
   if (escaping) {
     mode_ = Mode::kEscaping;
     preferred.v_mps = std::min(preferred.v_mps, params_.escape_speed_mps);
+    preferred.omega_radps -= f.heading_gain * kEscapeAim_rad;  // past it on the right, where there is room
   }
   VelocityCommand cmd = plan(preferred, dt_s, escaping);
   // The hard stop: whatever was chosen, no forward motion onto a return within braking distance.
@@ -469,8 +462,7 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     const double ramp = slow > s ? std::clamp((d - s) / (slow - s), 0.0, 1.0) : (d > s ? 1 : 0);
     cmd.v_mps = std::min(cmd.v_mps, f.max_speed_mps * ramp);
   }
-  const bool stuck = (mode_ == Mode::kYielding || mode_ == Mode::kBlocked) && preferred.v_mps > 0 &&
-                     std::abs(odom.v_mps) < kStandstill_mps;
+  const bool stuck = preferred.v_mps > kStandstill_mps && cmd.v_mps < kStandstill_mps && std::abs(odom.v_mps) < kStandstill_mps;
   stalled_s_ = stuck ? stalled_s_ + dt_s : 0.0;
   if (stalled_s_ >= params_.freeze_s - 1e-9) {
     escape_until_s_ = t_s_ + params_.escape_s;

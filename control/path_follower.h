@@ -78,8 +78,8 @@ struct PathFollowerParams {
   double person_inflation_m = 0.2;  // a person's returns count this much nearer to the planner
   double pass_right_weight = 0.3;   // score for turning right (full rate) past someone oncoming
   double coast_s = 1.0;             // a target unseen less than this: followed where it would be
-  double freeze_s = 3.0;            // standing this long yielding or blocked: creep on
-  double escape_s = 2.0;            // for this long
+  double freeze_s = 5.0;            // standing this long (longer than a pause) while the law wants to go: creep on
+  double escape_s = 3.0;            // for this long
   double escape_speed_mps = 0.3;    // at most this fast
   ScanPeopleParams people;          // clusters and tracks (control/scan_people.h)
   double clearance_reward_m = 0.5;  // clearance beyond this earns nothing more

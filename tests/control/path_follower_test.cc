@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "control/follower.h"
+#include "control/scan_people.h"
 
 namespace followsim {
 namespace {
@@ -214,7 +215,8 @@ TEST(PathFollower, StopsShortOfAPersonStandingInThePath) {
   EXPECT_FALSE(out.touched);
   EXPECT_LT(out.robot.x, 4.5 - 0.25 - 0.29) << "it stayed short of the person";
   EXPECT_GT(out.robot.x, 4.5 - 0.25 - 0.29 - 1.0) << "it stopped close to where it had to";
-  EXPECT_NEAR(out.robot.last.v_mps, 0, 1e-9);
+  // Stopped, or creeping out of the freeze (PathFollowerParams::escape_speed_mps) no nearer.
+  EXPECT_LE(out.robot.last.v_mps, PathFollowerParams{}.escape_speed_mps + 1e-9);
 }
 
 TEST(PathFollower, NeverCommandsMotionIntoAnObstacleWithinTheStopDistance) {
@@ -268,6 +270,140 @@ TEST(PathFollower, YieldsToSomeoneWalkingAcrossItsWay) {
   }
   EXPECT_TRUE(yielded);
   EXPECT_GT(resumed_x, 0) << "it went on once the crosser had passed";
+}
+
+// A target standing far ahead, and one other person walking a straight line at constant velocity
+// (or standing, velocity zero); records the robot's modes and its pose when the person was nearest.
+struct Meeting {
+  bool touched = false, yielded = false;
+  bool drove_into = false;  // touched while driving forward (a standing robot is walked into)
+  double nearest_m = kInf;
+  Eigen::Vector2d person_R_at_nearest{0, 0};  // the person in the robot frame then
+  Robot robot;
+};
+Meeting meet(PathFollower& follower, const Eigen::Vector2d& target, const Eigen::Vector2d& person_start,
+             const Eigen::Vector2d& person_v, double duration_s, const World2D& walls = {}) {
+  Meeting m;
+  Robot& robot = m.robot;
+  for (double t = 0; t < duration_s; t += kDt) {
+    World2D world = walls;
+    const Eigen::Vector2d person = person_start + person_v * t;
+    world.discs.push_back({person, 0.2});
+    World2D seen_world = world;
+    seen_world.discs.push_back({target, 0.2});
+    const VelocityCommand c = follower.step(seen(target, robot), robot.odom(), scanOf(seen_world, robot), kDt);
+    if (follower.modeName() == "yielding") m.yielded = true;
+    robot.apply(c);
+    if (world.touches(robot.x, robot.y, robot.yaw)) {
+      m.touched = true;
+      if (c.v_mps > 0.05) m.drove_into = true;
+    }
+    const double d = (person - robot.position()).norm();
+    if (d < m.nearest_m) {
+      m.nearest_m = d;
+      m.person_R_at_nearest = Eigen::Rotation2Dd(-robot.yaw) * (person - robot.position());
+    }
+  }
+  return m;
+}
+
+TEST(ScanPeople, TracksSomeoneWalkingWithTheirVelocityAndLeavesAWallOut) {
+  ScanPeople people;
+  const Eigen::Vector2d v(1.0, 0.5);
+  for (int k = 0; k <= 15; ++k) {
+    const double t = k * kDt;
+    World2D w;
+    w.walls.push_back({{-3, 2}, {6, 2}});
+    w.discs.push_back({Eigen::Vector2d(1, -1) + v * t, 0.15});  // walking
+    w.discs.push_back({{3, -1}, 0.15});                           // standing
+    Robot robot;
+    robot.t = t;
+    const PlanarScan scan = scanOf(w, robot);
+    std::vector<Eigen::Vector2d> points;
+    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i)
+      if (scan.hit(i)) points.push_back(scan.point_R(i));
+    people.update(t, points, Eigen::Vector2d::Zero());
+  }
+  ASSERT_EQ(people.people().size(), 2u) << "the two people and not the wall";
+  int walking = 0;
+  for (const auto& p : people.people()) {
+    if (p.moving) {
+      ++walking;
+      EXPECT_NEAR(p.v_O.x(), v.x(), 0.1);
+      EXPECT_NEAR(p.v_O.y(), v.y(), 0.1);
+    } else {
+      EXPECT_LT(p.v_O.norm(), 0.1);
+    }
+  }
+  EXPECT_EQ(walking, 1);
+}
+
+TEST(TimeToCollision, HeadOnPassingBesideAndWalkingAway) {
+  // 4 m apart, closing at 2 m/s, radii summing to 1 m: they touch after 1.5 s.
+  EXPECT_NEAR(timeToCollision({0, 0}, {1, 0}, {4, 0}, {-1, 0}, 1.0), 1.5, 1e-12);
+  EXPECT_EQ(timeToCollision({0, 0}, {1, 0}, {4, 1.2}, {-1, 0}, 1.0), kInf) << "passing beside";
+  EXPECT_EQ(timeToCollision({0, 0}, {1, 0}, {2, 0}, {1.5, 0}, 1.0), kInf) << "walking away";
+  EXPECT_EQ(timeToCollision({0, 0}, {0, 0}, {0.5, 0}, {1, 0}, 1.0), kInf) << "overlapping, parting";
+  EXPECT_EQ(timeToCollision({0, 0}, {1, 0}, {0.5, 0}, {0, 0}, 1.0), 0.0) << "overlapping, closing";
+}
+
+TEST(PathFollower, GoesOnPastSomeoneWalkingBesideOrAwayButYieldsToSomeoneCrossing) {
+  // Passing beside, the other way, 0.75 m to the side (its near side 0.55 m off the path: inside
+  // the 0.6 m corridor that a rule on moving returns near the path would yield for).
+  {
+    PathFollower follower{PathFollowerParams{}};
+    const Meeting m = meet(follower, {12, 0}, {7, 0.75}, {-1.0, 0}, 8);
+    EXPECT_FALSE(m.yielded) << "yielded to someone passing beside";
+    EXPECT_FALSE(m.touched);
+    EXPECT_GT(m.robot.x, 8.5) << "it went on";
+  }
+  // Walking away along the path, faster than the robot may drive.
+  {
+    PathFollower follower{PathFollowerParams{}};
+    const Meeting m = meet(follower, {12, 0}, {1.2, 0}, {1.4, 0}, 5);
+    EXPECT_FALSE(m.yielded) << "yielded to someone walking away";
+    EXPECT_GT(m.robot.x, 3.5);
+  }
+  // Crossing the path ahead: yields, and lets them pass.
+  {
+    PathFollower follower{PathFollowerParams{}};
+    const Meeting m = meet(follower, {12, 0}, {4, -3}, {0, 1.0}, 10);
+    EXPECT_TRUE(m.yielded);
+    EXPECT_FALSE(m.touched);
+    EXPECT_GT(m.nearest_m, 0.66) << "it kept a body's width more than the footprint";
+  }
+}
+
+TEST(PathFollower, PassesSomeoneOncomingOnTheRight) {
+  // Someone walking straight at the robot, up to 0.1 m to its right: the shorter way round is
+  // left, but the convention (and the people's own social force) is to keep right. This one does
+  // not step aside (scripted): the robot never drives into them.
+  for (const double offset : {-0.1, 0.0, 0.1}) {
+    PathFollower follower{PathFollowerParams{}};
+    const Meeting m = meet(follower, {14, 0}, {9, offset}, {-0.7, 0}, 12);
+    EXPECT_FALSE(m.drove_into) << "offset " << offset;
+    EXPECT_GT(m.person_R_at_nearest.y(), 0.1) << "offset " << offset << ": it kept right (the person passed on its left)";
+    EXPECT_GT(m.robot.x, 9) << "offset " << offset << ": it went on";
+  }
+  // Without the convention it takes the shorter way, left.
+  PathFollowerParams p;
+  p.pass_right_weight = 0;
+  PathFollower no_convention{p};
+  EXPECT_LT(meet(no_convention, {14, 0}, {9, -0.1}, {-0.7, 0}, 12).person_R_at_nearest.y(), 0);
+}
+
+TEST(PathFollower, CreepsRoundSomeoneStandingInItsWayAfterAFreeze) {
+  // Someone stands on the path 3 m ahead, the target 3 m beyond them: the planner stops short,
+  // wanting to go through; after freeze_s it creeps on, turning to the side with room.
+  PathFollowerParams p;
+  PathFollower follower{p};
+  const Meeting m = meet(follower, {6, 0}, {3, 0}, {0, 0}, 20);
+  EXPECT_FALSE(m.touched);
+  EXPECT_GT(m.robot.x, 3.5) << "it got round them";
+  EXPECT_GT(m.nearest_m, 0.55);
+  p.freeze_s = 1e9;  // never escape: it stays stuck in front of them
+  PathFollower stuck{p};
+  EXPECT_LT(meet(stuck, {6, 0}, {3, 0}, {0, 0}, 20).robot.x, 3.0);
 }
 
 TEST(PathFollower, FollowsInTheOpenAsTheFollowerDoes) {
