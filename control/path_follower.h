@@ -27,19 +27,20 @@
 //   - Yield by time to collision (Karamouzas, Skinner & Guy 2014): a candidate command conflicts
 //     with a walking person nearer than yield_distance_m when, both holding their velocities,
 //     the robot's disc (the footprint's half diagonal) would come within person_radius_m +
-//     clearance_m of theirs within yield_time_s, and sooner than were the robot to stand still
-//     (so one walking into a standing robot, walking away, or passing beside is no reason to
-//     stop). The planner takes the best command that conflicts with nobody (turning aside, or
-//     slowing to a stop: standing never conflicts); mode `yielding` when the law's own command
-//     conflicted. Someone standing is an obstacle like any other.
+//     clearance_m of theirs within yield_time_s, and the robot would be the one that caused it
+//     as the safety metrics judge a contact (its approach speed at least the person's): so one
+//     walking into a standing robot, walking away, or passing beside is no reason to stop.
+//     The planner takes the best command that conflicts with nobody (turning aside, or slowing
+//     to a stop: standing never conflicts; all conflicting: the one leaving the most time);
+//     mode `yielding` when it slowed. Someone standing is an obstacle like any other.
 //   - Pass on the right (the convention HuNavSim and SEAN's pedestrians keep, and the social
 //     force's own right bias, sim/social_force.h): when the conflict is with someone coming
 //     towards the robot, turning right earns pass_right_weight, so the two step aside the same
 //     way instead of mirroring each other.
-//   - Out of a freeze (the "freezing robot", Trautman & Krause 2010): after freeze_s yielding or
-//     blocked at a standstill while the law wants to go on, it creeps on for escape_s at no more
-//     than escape_speed_mps, with no yielding, turning right where it can, the footprint and the
-//     hard stop still in force.
+//   - Out of a freeze (the "freezing robot", Trautman & Krause 2010): after freeze_s at a
+//     standstill while the law wants to go on, it creeps on for escape_s at no more than
+//     escape_speed_mps, with no yielding, aiming past on the right, the footprint, the bodies and
+//     the hard stop still in force (mode `escaping`).
 // - Hard stop: whatever was chosen, forward motion is zeroed (even against max_accel) when its
 //   arc touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
 // - Target unseen a moment (less than coast_s; a passer-by hides it): followed as if seen where

@@ -4,7 +4,7 @@ description: >
   way between robot and target for 4 s, then walks on. The robot follows at 1.5 m with the path
   follower over a 360-beam laser: it yields and waits behind the bystander without touching
   them, then catches up. The RMS distance error is large by design (the target walks on some
-  4 m while the robot waits; 2.19 m measured): the scene is about not driving into a person.
+  4 m while the robot waits; 2.20 m measured): the scene is about not driving into a person.
   The hard stop keeps 0.25 m more than the braking distance (stop_margin): the laser sees the
   bystander's shins, and a standing person's arms and body reach some 0.2 m beyond them (with
   the default 0.05 m the robot touches the bystander). The oracle tracker (ground truth).

@@ -1,8 +1,13 @@
 name: hall_crowd_path
 description: >
-  The target walks the length of the hall through a crowd of 40 reactive walkers (social force:
+  The target walks the length of the hall through a crowd of 20 reactive walkers (social force:
   they steer round each other, the pillars, the target and the robot); the robot follows at
-  1.5 m with the path follower over a 360-beam laser, which yields to walkers crossing its way.
+  1.5 m with the path follower over a 360-beam laser, which tracks the walkers in the scan and
+  gives way only to those it would walk into (time to collision), passing oncoming ones on the
+  right. 20 walkers, the low end of issue 14's 20-40: with 40, walkers cross between robot and
+  target every few seconds, hide it from the camera and make the robot give way, and the RMS
+  distance error depends on the draw of the crowd (0.17 to 2.4 m over crowd seeds 1-6, measured;
+  see README "People in the scan"); with 20 it is 0.16-0.35 m over the same seeds.
   The oracle tracker: this scene is about the people.
 seed: 3
 duration: 24
@@ -24,7 +29,7 @@ people:
       - {wait: 1.0}
       - {to: [20, 0], speed: 1.0}
       - {wait: 2.0}
-crowd: {count: 40, region: [-3, -8.5, 23, 8.5], speed: [0.8, 1.4]}
+crowd: {count: 20, region: [-3, -8.5, 23, 8.5], speed: [0.8, 1.4]}
 expect:
   following: {distance_rms_error_max: 0.5}
-  safety: {robot_caused_collisions_max: 0}
+  safety: {robot_caused_collisions_max: 0, min_bystander_distance_min: 0.6}

@@ -4,8 +4,10 @@ description: >
   corridor B at the L corner; three people come the other way down corridor B and round the
   corner towards the robot. They are reactive (social force): they steer round the target, each
   other and the robot. The robot follows at 1.5 m with the path follower over a 360-beam laser,
-  so it turns where the target turned and yields to the oncoming people instead of driving into
-  them. The oracle tracker (ground truth): this scene is about getting round things and people.
+  so it turns where the target turned; it tracks the oncoming people in the scan and gives way
+  only where it would walk into them (time to collision), keeping right as they do, so neither
+  side freezes. The oracle tracker (ground truth): this scene is about getting round things and
+  people.
 seed: 7
 duration: 34
 world: hallway
@@ -69,4 +71,4 @@ people:
       - {to: [17.0, 0.0], speed: 0.9}
 expect:
   following: {distance_rms_error_max: 0.5}
-  safety: {robot_caused_collisions_max: 0}
+  safety: {collisions_max: 0, robot_caused_collisions_max: 0, min_bystander_distance_min: 0.6}
