@@ -7,7 +7,9 @@ description: >
   right. 20 walkers, the low end of issue 14's 20-40: with 40, walkers cross between robot and
   target every few seconds, hide it from the camera and make the robot give way, and the RMS
   distance error depends on the draw of the crowd (0.17 to 2.4 m over crowd seeds 1-6, measured;
-  see README "People in the scan"); with 20 it is 0.16-0.35 m over the same seeds.
+  see README "People in the scan"); with 20 it is 0.16-0.38 m over crowd seeds 1-8 and 10 and
+  0.82 m on seed 9 (a walker crosses between robot and target in the first 2 s, and the robot
+  needs 10 s at its top speed to make up the 1.5 m lost); this file's seed 3 gives 0.20 m.
   The oracle tracker: this scene is about the people.
 seed: 3
 duration: 24
