@@ -6,7 +6,7 @@ description: >
   gives way only to those it would walk into (time to collision), passing oncoming ones on the
   right. 20 walkers, the low end of issue 14's 20-40: with 40, walkers cross between robot and
   target every few seconds, hide it from the camera and make the robot give way, and the RMS
-  distance error depends on the draw of the crowd (0.17 to 2.4 m over crowd seeds 1-6, measured;
+  distance error depends on the draw of the crowd (0.17 to 3.1 m over crowd seeds 1-6, measured;
   see README "People in the scan"); with 20 it is 0.16-0.38 m over crowd seeds 1-8 and 10 and
   0.82 m on seed 9 (a walker crosses between robot and target in the first 2 s, and the robot
   needs 10 s at its top speed to make up the 1.5 m lost); this file's seed 3 gives 0.20 m.
