@@ -55,8 +55,8 @@ Eigen::Vector2d alongPath(const std::vector<Eigen::Vector2d>& path, double ahead
   return path.back();
 }
 
-// Walking towards the robot (robot frame velocity): against its heading more than across it.
-bool oncoming(const auto& walker) { return walker.v_R.x() < -std::abs(walker.v_R.y()); }
+// Walking towards the robot (velocity in the robot frame): against its heading more than across it.
+bool towardsRobot(const Eigen::Vector2d& v_R) { return v_R.x() < -std::abs(v_R.y()); }
 
 // The robot's velocity (robot frame) holding (v, omega): along its chord over kChord_s.
 Eigen::Vector2d chordVelocity(double v, double omega) {
@@ -311,7 +311,7 @@ bool PathFollower::conflictIsOncoming(double v, double omega) const {
                        params_.clearance_m;
   const Eigen::Vector2d v_R = chordVelocity(v, omega);
   for (const auto& w : walkers_) {
-    if (oncoming(w) &&
+    if (towardsRobot(w.v_R) &&
         timeToCollision(Eigen::Vector2d::Zero(), v_R, w.p_R, w.v_R, reach) < params_.yield_time_s)
       return true;
   }
@@ -342,7 +342,7 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
   // With the grown footprint and people's bodies first; when nothing keeps that clear (the robot
   // is already that near something), without the bodies, then with the bare footprint, so that
   // it can still get away. At each level, the best command that conflicts with nobody walking;
-  // when every one does, the slowest (braking as hard as the window allows).
+  // when every one does, the one that leaves the most time.
   struct Level {
     double clearance;
     bool inflate;
@@ -442,7 +442,7 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
   }
 
   mode_ = behaviour_;  // yielding or blocked below say so for this step only
-  // Out of a freeze: standing, yielding or blocked, for freeze_s while the law wants to go on.
+  // Out of a freeze (standing freeze_s while the law wants to go on; counted below).
   const bool escaping = t_s_ < escape_until_s_;
   if (escaping) {
     mode_ = Mode::kEscaping;

@@ -34,9 +34,9 @@
 //     to a stop: standing never conflicts; all conflicting: the one leaving the most time);
 //     mode `yielding` when it slowed. Someone standing is an obstacle like any other.
 //   - Pass on the right (the convention HuNavSim and SEAN's pedestrians keep, and the social
-//     force's own right bias, sim/social_force.h): when the conflict is with someone coming
-//     towards the robot, turning right earns pass_right_weight, so the two step aside the same
-//     way instead of mirroring each other.
+//     force's own right bias, sim/social_force.h): when the law's command would meet someone
+//     coming towards the robot within yield_time_s, turning right earns pass_right_weight, so
+//     the two step aside the same way instead of mirroring each other.
 //   - Out of a freeze (the "freezing robot", Trautman & Krause 2010): after freeze_s at a
 //     standstill while the law wants to go on, it creeps on for escape_s at no more than
 //     escape_speed_mps, with no yielding, aiming past on the right, the footprint, the bodies and
@@ -79,7 +79,8 @@ struct PathFollowerParams {
   double person_inflation_m = 0.2;  // a person's returns count this much nearer to the planner
   double pass_right_weight = 0.3;   // score for turning right (full rate) past someone oncoming
   double coast_s = 1.0;             // a target unseen less than this: followed where it would be
-  double freeze_s = 5.0;            // standing this long (longer than a pause) while the law wants to go: creep on
+  double freeze_s = 5.0;            // standing this long while the law wants to go: creep on (a
+                                    // bystander's pause of a few seconds is waited out)
   double escape_s = 3.0;            // for this long
   double escape_speed_mps = 0.3;    // at most this fast
   ScanPeopleParams people;          // clusters and tracks (control/scan_people.h)
@@ -129,10 +130,10 @@ class PathFollower : public Controller {
   // inflate, people's returns by person_inflation_m) touches a return; 0 when it touches now,
   // infinity when not within horizon_s.
   double timeToTouch(double v, double omega, double clearance_m, bool inflate = false) const;
-  // The earliest time to collision of (v, omega) with a walking person it would meet sooner than
-  // standing still would; infinity when none.
+  // The earliest time to collision (within yield_time_s) of (v, omega) with a walking person,
+  // among the contacts the robot would cause; infinity when none.
   double timeToConflict(double v, double omega) const;
-  // Whether someone walking towards the robot is among those (v, omega) conflicts with.
+  // Whether (v, omega) would meet someone walking towards the robot within yield_time_s.
   bool conflictIsOncoming(double v, double omega) const;
   // Whether braking from (v, omega) at the limits ends before a touch at t_touch, stop_margin_m short.
   bool canStopBefore(double v, double omega, double t_touch) const;
