@@ -287,10 +287,14 @@ double PathFollower::clearanceAlong(double v, double omega) const {
   return best;
 }
 
+// Centre distance at which the robot's disc (the footprint's half diagonal) meets a person's body.
+double PathFollower::conflictReach() const {
+  return std::hypot(params_.half_length_m, params_.half_width_m) + params_.person_radius_m + params_.clearance_m;
+}
+
 double PathFollower::timeToConflict(double v, double omega) const {
   if (v <= 0 || walkers_.empty()) return kInf;
-  const double reach = std::hypot(params_.half_length_m, params_.half_width_m) + params_.person_radius_m +
-                       params_.clearance_m;
+  const double reach = conflictReach();
   const Eigen::Vector2d v_R = chordVelocity(v, omega);
   double first = kInf;
   for (const auto& w : walkers_) {
@@ -307,8 +311,7 @@ double PathFollower::timeToConflict(double v, double omega) const {
 
 bool PathFollower::conflictIsOncoming(double v, double omega) const {
   if (v <= 0) return false;
-  const double reach = std::hypot(params_.half_length_m, params_.half_width_m) + params_.person_radius_m +
-                       params_.clearance_m;
+  const double reach = conflictReach();
   const Eigen::Vector2d v_R = chordVelocity(v, omega);
   for (const auto& w : walkers_) {
     if (towardsRobot(w.v_R) &&
@@ -355,14 +358,16 @@ VelocityCommand PathFollower::plan(const VelocityCommand& preferred, double dt_s
     for (const auto& c : candidates) {
       if (!canStopBefore(c.v_mps, c.omega_radps, timeToTouch(c.v_mps, c.omega_radps, level.clearance, level.inflate)))
         continue;
-      const bool conflicts = yield && timeToConflict(c.v_mps, c.omega_radps) < kInf;
+      const double t_conflict = yield ? timeToConflict(c.v_mps, c.omega_radps) : kInf;
+      const bool conflicts = t_conflict < kInf;
       if (found && conflicts && !conflicted) continue;
-      double score = -std::abs(c.v_mps - preferred.v_mps) / f.max_speed_mps -
-                     std::abs(c.omega_radps - preferred.omega_radps) / f.max_omega_radps +
-                     0.5 * clearanceAlong(c.v_mps, c.omega_radps) / params_.clearance_reward_m -
-                     right * c.omega_radps / f.max_omega_radps;
+      const double turn_right = right * c.omega_radps / f.max_omega_radps;
       // All conflict so far: the one that leaves the most time, then the slowest.
-      if (conflicts) score = timeToConflict(c.v_mps, c.omega_radps) - 0.1 * c.v_mps - right * c.omega_radps / f.max_omega_radps;
+      const double score = conflicts ? t_conflict - 0.1 * c.v_mps - turn_right
+                                     : -std::abs(c.v_mps - preferred.v_mps) / f.max_speed_mps -
+                                           std::abs(c.omega_radps - preferred.omega_radps) / f.max_omega_radps +
+                                           0.5 * clearanceAlong(c.v_mps, c.omega_radps) / params_.clearance_reward_m -
+                                           turn_right;
       if (!found || (conflicted && !conflicts) || score > best_score) {
         best_score = score;
         best = c;

@@ -133,6 +133,7 @@ class PathFollower : public Controller {
   // The earliest time to collision (within yield_time_s) of (v, omega) with a walking person,
   // among the contacts the robot would cause; infinity when none.
   double timeToConflict(double v, double omega) const;
+  double conflictReach() const;
   // Whether (v, omega) would meet someone walking towards the robot within yield_time_s.
   bool conflictIsOncoming(double v, double omega) const;
   // Whether braking from (v, omega) at the limits ends before a touch at t_touch, stop_margin_m short.
