@@ -224,7 +224,24 @@ struct StereoPersonTracker::Impl {
     const double h = std::clamp(shirt_height_m + head_above_shirt_m,
                                 p.min_apparent_height_frac * person_height_m,
                                 p.max_apparent_height_frac * person_height_m);
+    // Not a squat without the head on the shirt (a shirt washed out by a bright light).
+    if (h < p.squat_check_frac * person_height_m &&
+        headShareAbove(shirt, box.x + 0.5 * box.width, z_m) < p.squat_head_share)
+      return apparent_height_m;
     return apparent_height_m + p.height_smoothing * (h - apparent_height_m);
+  }
+
+  // Share of the head's colours (histogram intersection) in a central strip as tall as the
+  // head just above row_px; 0 when the strip has no pixels in the frame's region.
+  double headShareAbove(double row_px, double u_px, double z_m) const {
+    if (head_colours.empty()) return 1;
+    const auto& K = calib.intrinsics;
+    const double head_px = K.fy * head_above_shirt_m / z_m, half = 0.5 * K.fx * p.core_width_m / z_m;
+    const cv::Mat above = appearance.colours(cv::Rect2d(u_px - half, row_px - head_px, 2 * half, head_px));
+    if (above.empty() || cv::sum(above)[0] <= 0) return 0;
+    cv::Mat both;
+    cv::min(above, head_colours, both);
+    return cv::sum(both)[0];
   }
 
   // Undoes a global change of illumination (lights dimmed or brightened), as a camera's

@@ -123,6 +123,12 @@ struct StereoPersonTrackerParams {
   double min_apparent_height_frac = 0.5;   // apparent height within these shares of the height
   double max_apparent_height_frac = 1.05;
   double height_smoothing = 0.6;   // share of a new apparent height taken per frame
+  // A shirt top below this share of the height is a squat only when the head's colours cover
+  // at least squat_head_share of a central strip (core_width_m) as tall as the head just above
+  // it: a squatting person's head sits on the shirt, while a shirt washed out by a bright
+  // light leaves the shirt colours low on the body with no head above them.
+  double squat_check_frac = 0.9;
+  double squat_head_share = 0.05;
   // The head's colours (for the silhouette): a strip of the first box, shares of it.
   double head_strip_left_frac = 0.3;
   double head_strip_width_frac = 0.4;

@@ -181,6 +181,38 @@ TEST_F(StereoPersonTrackerTest, BoxWidthFollowsTheSilhouette) {
   EXPECT_NEAR(e.box.width, truth.width, 8);
 }
 
+// The box follows a squat down, but not a shirt that a bright light washes out: without its
+// colours low on the body, with no head above them, the person has not squatted.
+TEST_F(StereoPersonTrackerTest, BoxFollowsASquatButNotAShirtWashedOutByLight) {
+  auto topAfter = [&](Tracker& t, const SyntheticPerson& first, const SyntheticPerson& then) {
+    k = 0;
+    t.init(makeFrame(context.calibration, {first}, k), personBox(context.calibration, first), Odometry{});
+    for (int i = 0; i < 5; ++i) EXPECT_TRUE(t.update(makeFrame(context.calibration, {first}, ++k), Odometry{}).seen);
+    TargetEstimate e;
+    for (int i = 0; i < 8; ++i) e = t.update(makeFrame(context.calibration, {then}, ++k), Odometry{});
+    EXPECT_TRUE(e.seen);
+    return e.box.y;
+  };
+  SyntheticPerson standing;
+  standing.shirt = cv::Scalar(200, 120, 30);
+  SyntheticPerson squatting = standing;
+  squatting.height_m = 1.2;
+  const double standing_top = personBox(context.calibration, standing).y;
+  const double squat_top = personBox(context.calibration, squatting).y;
+  // Most of the way down (the head above the shirt was learnt standing, in metres).
+  EXPECT_GT(topAfter(*tracker, standing, squatting), standing_top + 0.75 * (squat_top - standing_top));
+
+  SyntheticPerson washed_out = standing;
+  washed_out.shirt = cv::Scalar(235, 235, 225);
+  EXPECT_NEAR(topAfter(*tracker, standing, washed_out), standing_top, 12);
+  // Without the head above the shirt the washed-out shirt shrinks the box: the test sees the
+  // check work.
+  StereoPersonTrackerParams unchecked;
+  unchecked.squat_head_share = 0;
+  StereoPersonTracker plain(context, unchecked);
+  EXPECT_GT(topAfter(plain, standing, washed_out), standing_top + 30);
+}
+
 // What the tracker reported over a synthetic walk seen through a given camera.
 struct WalkOutcome {
   int frames = 0, seen = 0;
