@@ -157,8 +157,11 @@ void Follower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR
   last_seen_p_OT_ = p_OT;
   const Eigen::Vector2d r = p_OT - p_OR;
   last_bearing_O_rad_ = std::atan2(r.y(), r.x());
+  last_seen_distance_m_ = r.norm();
 
   velocity_.add(t_s_, p_OT);
+  last_seen_speed_mps_ = velocity_.valid() ? velocity_.velocity().norm() : 0;
+  last_seen_away_mps_ = velocity_.valid() && r.norm() > 1e-6 ? velocity_.velocity().dot(r) / r.norm() : 0;
 }
 
 void Follower::startSearch() {
@@ -173,7 +176,14 @@ void Follower::startSearch() {
 }
 
 VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
-  const double stop = params_.last_seen_stop_m;
+  // A target lost inside follow distance while standing or coming closer is still about where
+  // it was, unseen: no nearer its last-seen point than the robot then was (driving in would run
+  // into it). One walking away or across is looked for where it went.
+  const bool still_there =
+      last_seen_distance_m_ < params_.follow_distance_m &&
+      (last_seen_speed_mps_ < kStandingSpeed_mps || last_seen_away_mps_ <= -kStandingSpeed_mps);
+  const double stop = still_there ? std::max(params_.last_seen_stop_m, last_seen_distance_m_)
+                                  : params_.last_seen_stop_m;
   const Eigen::Vector2d r_R = rotation(-yaw_rad) * (last_seen_p_OT_ - p_OR);
   const double dist = r_R.norm();
   if (dist <= stop + kArriveTolerance_m) {

@@ -10,10 +10,12 @@
 // omega = heading_gain * bearing + (target speed across the line of sight) / d. The target's
 // velocity is a line fit over the last 1 s of seen positions in the odometry frame.
 // Target not seen (or only predicted by the tracker): drive to the last-seen point, stopping
-// last_seen_stop_m short of it; turn in place towards where the target would be had it walked
-// on as it was walking (for up to 3 s after the loss; a target slower than 0.2 m/s is looked
-// for along its last bearing); then sweep the same way at search_turn_rate_radps; stop
-// lost_timeout_s after the loss. Never seen: stopped.
+// last_seen_stop_m short of it (or, for a target lost inside follow_distance_m while standing
+// or coming closer, as far short as it then was: it may still stand there, unseen); turn in
+// place towards where the target would be had it walked on as it was walking (for up to 3 s
+// after the loss; a target slower than 0.2 m/s is looked for along its last bearing); then
+// sweep the same way at search_turn_rate_radps; stop lost_timeout_s after the loss. Never
+// seen: stopped.
 // Every command is rate-limited against the previous one and clamped to the limits.
 
 #include <Eigen/Core>
@@ -46,8 +48,9 @@ struct FollowerParams {
   double lost_timeout_s = 8.0;        // how long to search for a lost target before stopping
   double search_turn_rate_radps = 0.6;
   // How far short of the last-seen point the robot stops when the target is lost (the target
-  // may be standing just behind whatever hid it). At follow_distance_m or more the robot only
-  // turns towards where the target was heading.
+  // may be standing just behind whatever hid it; a target lost nearer than follow_distance_m
+  // while standing or coming closer stops it as far short as it then was). At
+  // follow_distance_m or more the robot only turns towards where the target was heading.
   double last_seen_stop_m = 0.75;
 
   // Every problem at once, one line each; empty when valid.
@@ -88,6 +91,9 @@ class Follower : public Controller {
   bool has_last_seen_ = false;
   Eigen::Vector2d last_seen_p_OT_{0, 0};
   double last_bearing_O_rad_ = 0;       // direction robot -> target when last seen, odom frame
+  double last_seen_distance_m_ = 0;     // robot -> target when last seen
+  double last_seen_speed_mps_ = 0;      // the target's speed then
+  double last_seen_away_mps_ = 0;       // ... and its part away from the robot
   double lost_at_s_ = 0;                // follower time of the loss
   double heading_goal_rad_ = 0;         // yaw to turn to after reaching the last-seen point:
                                         // towards the target's predicted position

@@ -306,6 +306,47 @@ TEST(Follower, LostStandingTargetIsLookedForAlongItsLastBearing) {
   EXPECT_NEAR(wrap(sweep_start_yaw - last_bearing), 0.0, 0.15);
 }
 
+// A target that steps up to the robot and is lost there (too close to be seen whole) may
+// still stand there: the robot does not drive in to look for it.
+TEST(Follower, DoesNotDriveIntoATargetLostCloseUp) {
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  Eigen::Vector2d target(3, 0);
+  for (int k = 0; k < 10 * 15; ++k) robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
+  ASSERT_NEAR((target - robot.position()).norm(), p.follow_distance_m, 0.1);
+  // It steps 0.5 m towards the robot in 1 s, then is lost where it stands.
+  for (int k = 0; k < 15; ++k) {
+    target.x() -= 0.5 / 15;
+    robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
+  }
+  const double lost_at = (target - robot.position()).norm();
+  ASSERT_LT(lost_at, p.follow_distance_m - 0.2);
+  double nearest = lost_at;
+  for (int k = 0; k < 5 * 15; ++k) {
+    robot.apply(follower.step(unseen(), robot.odom(), kDt), kDt);
+    nearest = std::min(nearest, (target - robot.position()).norm());
+  }
+  EXPECT_GT(nearest, lost_at - 0.05) << "lost at " << lost_at << " m";
+  EXPECT_GT(nearest, p.last_seen_stop_m + 0.2);
+}
+
+// One walking across the view close up is looked for where it went: the robot drives on to
+// last_seen_stop_m short of where it last saw it.
+TEST(Follower, DrivesOnAfterATargetLostWalkingAcrossCloseUp) {
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  Eigen::Vector2d target(1.1, -1.0);  // lost straight ahead, walking across
+  for (int k = 0; k < 15; ++k) {
+    target.y() += 1.0 / 15;
+    robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
+  }
+  ASSERT_LT((target - robot.position()).norm(), p.follow_distance_m);
+  for (int k = 0; k < 5 * 15; ++k) robot.apply(follower.step(unseen(), robot.odom(), kDt), kDt);
+  EXPECT_NEAR((target - robot.position()).norm(), p.last_seen_stop_m, 0.1);
+}
+
 TEST(Follower, ReturnsToFollowingWhenTargetReappears) {
   Follower follower{FollowerParams{}};
   Unicycle robot;
