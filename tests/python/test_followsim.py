@@ -126,7 +126,8 @@ def test_episode_ends_truncated_after_every_tick(tmp_path):
 
 
 def test_other_python_threads_run_while_the_loop_renders(tmp_path):
-    path = scenario(tmp_path)
+    # Long enough (46 ticks) that the call lasts well over 0.15 s on an idle machine too.
+    path = scenario(tmp_path, duration=4.5)
     stop, count = threading.Event(), [0]
 
     def spin():
@@ -140,7 +141,7 @@ def test_other_python_threads_run_while_the_loop_renders(tmp_path):
         time.sleep(0.2)  # the spinner's own pace, the GIL free
         rate = (count[0] - first) / (time.perf_counter() - start)
         start, first = time.perf_counter(), count[0]
-        followsim.run(path, out=tmp_path / "out", thumbnails=False)  # 16 ticks in one call
+        followsim.run(path, out=tmp_path / "out", thumbnails=False)  # 46 ticks in one call
         elapsed, during = time.perf_counter() - start, count[0] - first
     finally:
         stop.set()
