@@ -160,8 +160,6 @@ void Follower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR
   last_seen_distance_m_ = r.norm();
 
   velocity_.add(t_s_, p_OT);
-  last_seen_speed_mps_ = velocity_.valid() ? velocity_.velocity().norm() : 0;
-  last_seen_away_mps_ = velocity_.valid() && r.norm() > 1e-6 ? velocity_.velocity().dot(r) / r.norm() : 0;
 }
 
 void Follower::startSearch() {
@@ -173,17 +171,19 @@ void Follower::startSearch() {
   heading_goal_rad_ = velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps
                           ? std::atan2(velocity_.velocity().y(), velocity_.velocity().x())
                           : last_bearing_O_rad_;
-}
-
-VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
   // A target lost inside follow distance while standing or coming closer is still about where
   // it was, unseen: no nearer its last-seen point than the robot then was (driving in would run
   // into it). One walking away or across is looked for where it went.
-  const bool still_there =
-      last_seen_distance_m_ < params_.follow_distance_m &&
-      (last_seen_speed_mps_ < kStandingSpeed_mps || last_seen_away_mps_ <= -kStandingSpeed_mps);
-  const double stop = still_there ? std::max(params_.last_seen_stop_m, last_seen_distance_m_)
-                                  : params_.last_seen_stop_m;
+  const Eigen::Vector2d v = velocity_.valid() ? velocity_.velocity() : Eigen::Vector2d::Zero();
+  const double away = v.dot(Eigen::Vector2d(std::cos(last_bearing_O_rad_), std::sin(last_bearing_O_rad_)));
+  const bool still_there = last_seen_distance_m_ < params_.follow_distance_m &&
+                           (v.norm() < kStandingSpeed_mps || away <= -kStandingSpeed_mps);
+  search_stop_m_ = still_there ? std::max(params_.last_seen_stop_m, last_seen_distance_m_)
+                               : params_.last_seen_stop_m;
+}
+
+VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
+  const double stop = search_stop_m_;
   const Eigen::Vector2d r_R = rotation(-yaw_rad) * (last_seen_p_OT_ - p_OR);
   const double dist = r_R.norm();
   if (dist <= stop + kArriveTolerance_m) {

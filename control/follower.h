@@ -92,8 +92,7 @@ class Follower : public Controller {
   Eigen::Vector2d last_seen_p_OT_{0, 0};
   double last_bearing_O_rad_ = 0;       // direction robot -> target when last seen, odom frame
   double last_seen_distance_m_ = 0;     // robot -> target when last seen
-  double last_seen_speed_mps_ = 0;      // the target's speed then
-  double last_seen_away_mps_ = 0;       // ... and its part away from the robot
+  double search_stop_m_ = 0;            // how far short of the last-seen point this search stops
   double lost_at_s_ = 0;                // follower time of the loss
   double heading_goal_rad_ = 0;         // yaw to turn to after reaching the last-seen point:
                                         // towards the target's predicted position

@@ -232,13 +232,14 @@ struct StereoPersonTracker::Impl {
   }
 
   // Share of the head's colours (histogram intersection) in a central strip as tall as the
-  // head just above row_px; 0 when the strip has no pixels in the frame's region.
+  // head just above row_px; 0 when the strip has no pixels in the frame's region, 1 when the
+  // first frame showed no head to learn from.
   double headShareAbove(double row_px, double u_px, double z_m) const {
-    if (head_colours.empty()) return 1;
+    if (cv::sum(head_colours)[0] <= 0) return 1;
     const auto& K = calib.intrinsics;
     const double head_px = K.fy * head_above_shirt_m / z_m, half = 0.5 * K.fx * p.core_width_m / z_m;
     const cv::Mat above = appearance.colours(cv::Rect2d(u_px - half, row_px - head_px, 2 * half, head_px));
-    if (above.empty() || cv::sum(above)[0] <= 0) return 0;
+    if (cv::sum(above)[0] <= 0) return 0;
     cv::Mat both;
     cv::min(above, head_colours, both);
     return cv::sum(both)[0];
