@@ -99,7 +99,9 @@ PartHistograms AppearanceModel::describe(const cv::Rect2d& box) const {
   const cv::Rect lo = partRect(box, params_.lower_top, params_.lower_bottom);
   o.upper = histogram(up);
   o.lower = histogram(lo);
-  o.valid = up.area() > 0 && lo.area() > 0;
+  o.upper_seen = up.area() > 0;
+  o.lower_seen = lo.area() > 0;
+  o.valid = o.upper_seen && o.lower_seen;
   return o;
 }
 
@@ -116,7 +118,10 @@ double AppearanceModel::ncc(const cv::Mat& a, const cv::Mat& b) {
 }
 
 double AppearanceModel::similarity(const PartHistograms& observation) const {
-  if (!model_.valid || !observation.valid) return -1;
+  if (!model_.valid) return -1;
+  if (!observation.lower_seen)
+    return observation.upper_seen ? ncc(model_.upper, observation.upper) : -1;
+  if (!observation.upper_seen) return ncc(model_.lower, observation.lower);
   const double w = params_.upper_weight;
   return w * ncc(model_.upper, observation.upper) + (1 - w) * ncc(model_.lower, observation.lower);
 }

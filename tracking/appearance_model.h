@@ -24,10 +24,11 @@ struct AppearanceParams {
   double gamma = 0.6;          // SOAB: update only when the depth ratio R >= gamma
 };
 
-// Histograms of one person's box: 1 x bins, CV_32F, summing to 1 (valid when both parts had
-// pixels).
+// Histograms of one person's box: 1 x bins, CV_32F, summing to 1 (each part seen when it had
+// pixels; valid when both were: close up, one part may be out of the image).
 struct PartHistograms {
   cv::Mat upper, lower;
+  bool upper_seen = false, lower_seen = false;
   bool valid = false;
 };
 
@@ -54,10 +55,13 @@ class AppearanceModel {
   void init(const PartHistograms& observation);
   bool initialized() const { return model_.valid; }
   const PartHistograms& model() const { return model_; }
-  // Weighted NCC of the observation's parts with the model's, in [-1, 1]; -1 when invalid.
+  // Weighted NCC of the observation's parts with the model's, in [-1, 1]: of the part seen
+  // alone when the other was not (a person cut off by the image's edge close up); -1 when
+  // neither was, or before init().
   double similarity(const PartHistograms& observation) const;
   // The SOAB rule: blends the observation into the model when depth_ratio >= gamma and the
-  // observation is valid. Returns whether the model changed.
+  // observation is valid (nothing is learnt from half a person). Returns whether the model
+  // changed.
   bool update(const PartHistograms& observation, double depth_ratio);
 
   // Slides `box` horizontally by up to max_shift_px and returns up to max_hits placements,

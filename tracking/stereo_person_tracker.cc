@@ -370,6 +370,10 @@ struct StereoPersonTracker::Impl {
       if (c.d2 > p.gate_chi2) return;
     }
     c.parts = appearance.describe(c.box);
+    // Close up one body part may be out of the image, and the other's colours alone are weak
+    // evidence (a wall can share a shirt's colours): enough only for a track that is held,
+    // with a range measured at the prediction.
+    if (!c.parts.valid && (lost || bearing_only)) return;
     c.similarity = appearance.similarity(c.parts);
     // Unseen for a while, the target's gates have grown to hold other people and things: the
     // candidate must look like the target as a re-acquisition must.
@@ -378,12 +382,17 @@ struct StereoPersonTracker::Impl {
     c.likelihood = appearance.likelihood(c.box);
     if (lost) {
       // A person at this range stands on the floor at the box's bottom: when what lies below
-      // looks as much like the target, the box holds part of a nearer person (one stepping out
-      // from behind an occluder, matched at a smaller size), not a whole one farther away.
+      // has the colours of the target's lower body as much as the box's own lower body, the
+      // box holds part of a nearer person (one stepping out from behind an occluder, matched
+      // at a smaller size), not a whole one farther away. (Histograms, not the search's
+      // likelihood, whose weights hold only for the rows it searched: below them a floor can
+      // score as high as the person.)
       const cv::Rect2d below(c.box.x, c.box.br().y + p.below_feet_gap_frac * c.box.height, c.box.width,
                              p.below_feet_height_frac * c.box.height);
+      const cv::Mat& pants = appearance.model().lower;
       if (below.br().y <= frame.left.rows &&
-          appearance.likelihood(below) > p.reacquire_below_likelihood * c.likelihood)
+          AppearanceModel::ncc(pants, appearance.colours(below)) >
+              p.reacquire_below_similarity * AppearanceModel::ncc(pants, c.parts.lower))
         return;
     }
     c.score = c.likelihood + p.score_similarity_weight * c.similarity +

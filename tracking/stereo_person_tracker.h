@@ -94,8 +94,9 @@ struct StereoPersonTrackerParams {
   double min_depth_ratio = 0.15;   // a candidate needs this share of patches at the gated depth
   double reacquire_depth_ratio = 0.5;  // ... and one that re-acquires a lost target, at its range
                                    // (a sliver beside an occluder mixes ranges: no fix to restart from)
-  double reacquire_below_likelihood = 0.9;  // ... and below its feet nothing this target-like
-                                   // (relative to the candidate: part of a nearer person)
+  double reacquire_below_similarity = 0.9;  // ... and below its feet nothing this like the
+                                   // target's lower body (relative to the candidate's own: part
+                                   // of a nearer person)
   double below_feet_gap_frac = 0.02;     // the band below the feet starts this share of the box
   double below_feet_height_frac = 0.2;   // height below the box and is this share of it high
   double gate_chi2 = 13.8;         // Mahalanobis gate (99.9 % for 2 degrees of freedom)

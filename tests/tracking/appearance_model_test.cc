@@ -53,6 +53,32 @@ TEST(AppearanceModel, NoUpdateWhenDepthRatioBelowGamma) {
   EXPECT_GT(cv::norm(m.model().upper, before, cv::NORM_L1), 0.0);
 }
 
+// Close up the legs leave the image: the shirt alone is compared, and nothing is learnt from
+// half a person.
+TEST(AppearanceModel, APersonCutOffByTheImageIsComparedByThePartInView) {
+  const auto c = testCalibration();
+  AppearanceModel m;
+  SyntheticPerson red, blue;
+  blue.shirt = cv::Scalar(200, 60, 30);
+  m.init(describePerson(m, red));
+  // The same box seen through a region that ends at the bottom of the shirt.
+  auto cutOff = [&](const SyntheticPerson& p) {
+    const StereoFrame f = makeFrame(c, {p}, 0);
+    const cv::Rect2d box = personBox(c, p);
+    m.setFrame(f.left, cv::Rect(0, 0, f.left.cols, static_cast<int>(box.y + 0.52 * box.height)));
+    return m.describe(box);
+  };
+  const PartHistograms same = cutOff(red), other = cutOff(blue);
+  ASSERT_TRUE(same.upper_seen && !same.lower_seen);
+  EXPECT_FALSE(same.valid);
+  EXPECT_GT(m.similarity(same), 0.9);
+  EXPECT_LT(m.similarity(other), 0.2);
+  EXPECT_NEAR(m.similarity(other), AppearanceModel::ncc(m.model().upper, other.upper), 1e-9);
+  const cv::Mat before = m.model().upper.clone();
+  EXPECT_FALSE(m.update(other, 1.0));
+  EXPECT_EQ(cv::norm(m.model().upper, before, cv::NORM_L1), 0.0);
+}
+
 TEST(AppearanceModel, SearchFindsShiftedPerson) {
   const auto c = testCalibration();
   AppearanceModel m;

@@ -169,6 +169,50 @@ TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetAtAnotherRange) {
   EXPECT_NEAR(e.p_CT.x(), -1.2, 0.2);
 }
 
+// A target in a tracksuit, white stripes down shirt and trousers, comes back standing on a
+// white floor. The floor below its feet has none of the trousers' own colour, so it is not the
+// rest of a nearer person. (Scored by the search's likelihood, whose weights hold only for the
+// rows it searched, the white floor looked more like the target than the target did.)
+TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetStandingOnAFloorInItsStripesColour) {
+  const cv::Scalar white(230, 230, 230);
+  SyntheticPerson p;  // 3 m
+  auto frame = [&](const SyntheticPerson& person, bool in_view) {
+    StereoFrame f = makeFrame(context.calibration, in_view ? std::vector{person} : std::vector<SyntheticPerson>{}, k++);
+    const cv::Rect2d box = personBox(context.calibration, person);
+    const int d = static_cast<int>(std::lround(context.calibration.disparityPx(person.z_m)));
+    const int bottom = static_cast<int>(box.br().y);
+    for (int side = 0; side < 2; ++side) {
+      cv::Mat& img = side == 0 ? f.left : f.right;
+      const int shift = side == 0 ? 0 : d;
+      img(cv::Rect(0, bottom + 1, img.cols, img.rows - bottom - 1)).setTo(white);
+      if (!in_view) continue;
+      for (const double at : {0.2, 0.7}) {
+        const cv::Rect stripe(static_cast<int>(box.x + at * box.width) - shift, static_cast<int>(box.y + 0.15 * box.height),
+                              static_cast<int>(0.1 * box.width), static_cast<int>(0.85 * box.height));
+        img(stripe & cv::Rect(0, 0, img.cols, img.rows)).setTo(white);
+      }
+    }
+    return f;
+  };
+  auto seen = [&](const SyntheticPerson& person, bool in_view) {
+    return tracker->update(frame(person, in_view), Odometry{});
+  };
+  tracker->init(frame(p, true), personBox(context.calibration, p), Odometry{});
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(seen(p, true).seen);
+  TargetEstimate e;
+  for (int i = 0; i < 30; ++i) e = seen(p, false);
+  ASSERT_EQ(e.state, TrackState::kLost);
+  p.x_m = -0.6;
+  int frames = 0;
+  for (; frames < 15 && !seen(p, true).seen; ++frames) {
+  }
+  EXPECT_LT(frames, 15) << "not re-acquired within 1 s";
+  e = seen(p, true);
+  ASSERT_TRUE(e.seen);
+  EXPECT_NEAR(e.p_CT.x(), -0.6, 0.15);
+  EXPECT_NEAR(e.p_CT.z(), 3.0, 0.3);
+}
+
 TEST_F(StereoPersonTrackerTest, BoxWidthFollowsTheSilhouette) {
   SyntheticPerson p;  // starts in a front view, 0.5 m wide
   start(p);
@@ -284,6 +328,35 @@ TEST(StereoPersonTrackerMount, ReportsTheTruePositionFromAnyMount) {
     EXPECT_LT(o.max_centre_error, 0.1);
     EXPECT_GT(o.min_iou, 0.85);
   }
+}
+
+// A high camera close up: the legs leave the image as the target walks up to the robot, and
+// the track holds on what is left in view (head and shirt).
+TEST(StereoPersonTrackerMount, KeepsATargetWhoseLegsLeaveTheImageCloseUp) {
+  cv::setNumThreads(1);
+  const StereoCalibration calib = testing::testCalibration(640, 480, CameraMount{1.4, 0.11, 0.06, 0});
+  TrackerContext context;
+  context.calibration = calib;
+  auto tracker = makeTracker("stereo", context);
+  SyntheticPerson p;
+  p.z_m = 2.2;
+  std::int64_t k = 0;
+  tracker->init(testing::makeMountedFrame(calib, {p}, k), testing::mountedPersonBox(calib, p), Odometry{});
+  int seen = 0, frames = 0;
+  double max_range_error_m = 0;
+  while (p.z_m > 0.85) {
+    p.z_m -= 0.04;  // 0.6 m/s
+    const TargetEstimate e = tracker->update(testing::makeMountedFrame(calib, {p}, ++k), Odometry{});
+    ++frames;
+    if (!e.seen) continue;
+    ++seen;
+    max_range_error_m = std::max(max_range_error_m, std::abs(e.p_CT.z() - p.z_m));
+  }
+  // By the end the lower body (from 55 % of the box down) is out of the image.
+  const cv::Rect2d last = testing::mountedPersonBox(calib, p);
+  ASSERT_GT(last.y + 0.55 * last.height, calib.intrinsics.height);
+  EXPECT_EQ(seen, frames);
+  EXPECT_LT(max_range_error_m, 0.15);
 }
 
 // The same scenes with the tracker told the default mount (1 m, level) instead: the test sees
