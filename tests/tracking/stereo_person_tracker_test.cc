@@ -170,9 +170,10 @@ TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetAtAnotherRange) {
 }
 
 // A target in a tracksuit, white stripes down shirt and trousers, comes back standing on a
-// white floor. The floor below its feet has none of the trousers' own colour, so it is not the
-// rest of a nearer person. (Scored by the search's likelihood, whose weights hold only for the
-// rows it searched, the white floor looked more like the target than the target did.)
+// white floor. The floor below its feet matches the trousers' histogram far less than the
+// trousers do, so it is not the rest of a nearer person. (Scored by the search's likelihood,
+// whose weights hold only for the rows it searched, the white floor looked nearly as much like
+// the target as the target did, and the target was never found again.)
 TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetStandingOnAFloorInItsStripesColour) {
   const cv::Scalar white(230, 230, 230);
   SyntheticPerson p;  // 3 m
@@ -187,8 +188,9 @@ TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetStandingOnAFloorInItsStripe
       img(cv::Rect(0, bottom + 1, img.cols, img.rows - bottom - 1)).setTo(white);
       if (!in_view) continue;
       for (const double at : {0.2, 0.7}) {
-        const cv::Rect stripe(static_cast<int>(box.x + at * box.width) - shift, static_cast<int>(box.y + 0.15 * box.height),
-                              static_cast<int>(0.1 * box.width), static_cast<int>(0.85 * box.height));
+        const cv::Rect stripe(static_cast<int>(box.x + at * box.width) - shift,
+                              static_cast<int>(box.y + 0.15 * box.height), static_cast<int>(0.1 * box.width),
+                              static_cast<int>(0.85 * box.height));
         img(stripe & cv::Rect(0, 0, img.cols, img.rows)).setTo(white);
       }
     }
