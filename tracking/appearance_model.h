@@ -95,7 +95,7 @@ class AppearanceModel {
   // Mean grey level of a sparse grid over the whole image, for gain control.
   static double meanBrightness(const cv::Mat& bgr);
 
-  // NCC of two histograms (cv::compareHist HISTCMP_CORREL).
+  // NCC of two histograms (cv::compareHist HISTCMP_CORREL); -1 when either holds no pixels.
   static double ncc(const cv::Mat& a, const cv::Mat& b);
 
  private:

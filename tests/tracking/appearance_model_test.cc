@@ -32,6 +32,18 @@ TEST(AppearanceModel, NccSeparatesRedFromBlueShirt) {
   EXPECT_GT(m.similarity(a) - m.similarity(b), 0.4);
 }
 
+// A region with no pixels (a band outside the frame's region) matches nothing: OpenCV's
+// correlation of a constant histogram, such as one of zeros, is 1.
+TEST(AppearanceModel, NccOfAnEmptyHistogramIsNoMatch) {
+  AppearanceModel m;
+  const PartHistograms a = describePerson(m, SyntheticPerson{});
+  const cv::Mat nothing = cv::Mat::zeros(a.lower.size(), CV_32F);
+  EXPECT_GT(AppearanceModel::ncc(a.lower, a.lower), 0.99);
+  EXPECT_EQ(AppearanceModel::ncc(a.lower, nothing), -1);
+  EXPECT_EQ(AppearanceModel::ncc(nothing, a.lower), -1);
+  EXPECT_EQ(AppearanceModel::ncc(a.lower, m.colours(cv::Rect2d(-50, -50, 10, 10))), -1);
+}
+
 TEST(AppearanceModel, SameClothesScoreNearOne) {
   AppearanceModel m;
   SyntheticPerson near_person, far_person;
