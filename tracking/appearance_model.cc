@@ -113,7 +113,7 @@ void AppearanceModel::init(const PartHistograms& observation) {
 }
 
 double AppearanceModel::ncc(const cv::Mat& a, const cv::Mat& b) {
-  // No pixels is no match (compareHist gives a histogram of zeros, being constant, 1).
+  // No pixels is no match (compareHist scores a constant histogram, one of zeros too, as 1).
   if (a.empty() || b.empty() || cv::sum(a)[0] <= 0 || cv::sum(b)[0] <= 0) return -1;
   return cv::compareHist(a, b, cv::HISTCMP_CORREL);
 }
