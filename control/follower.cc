@@ -183,15 +183,14 @@ void Follower::startSearch() {
 }
 
 VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
-  const double stop = search_stop_m_;
   const Eigen::Vector2d r_R = rotation(-yaw_rad) * (last_seen_p_OT_ - p_OR);
   const double dist = r_R.norm();
-  if (dist <= stop + kArriveTolerance_m) {
+  if (dist <= search_stop_m_ + kArriveTolerance_m) {
     mode_ = FollowerMode::kTurningToHeading;
     return {};
   }
   const double bearing = std::atan2(r_R.y(), r_R.x());
-  const double left = dist - stop;
+  const double left = dist - search_stop_m_;
   VelocityCommand c;
   c.v_mps = std::min({params_.max_speed_mps, params_.distance_gain * left,
                       std::sqrt(2 * params_.max_accel_mps2 * left)});

@@ -101,15 +101,14 @@ PartHistograms AppearanceModel::describe(const cv::Rect2d& box) const {
   o.lower = histogram(lo);
   o.upper_seen = up.area() > 0;
   o.lower_seen = lo.area() > 0;
-  o.valid = o.upper_seen && o.lower_seen;
   return o;
 }
 
 void AppearanceModel::init(const PartHistograms& observation) {
-  if (!observation.valid) return;
+  if (!observation.valid()) return;
   model_.upper = observation.upper.clone();
   model_.lower = observation.lower.clone();
-  model_.valid = true;
+  model_.upper_seen = model_.lower_seen = true;
 }
 
 double AppearanceModel::ncc(const cv::Mat& a, const cv::Mat& b) {
@@ -119,7 +118,7 @@ double AppearanceModel::ncc(const cv::Mat& a, const cv::Mat& b) {
 }
 
 double AppearanceModel::similarity(const PartHistograms& observation) const {
-  if (!model_.valid) return -1;
+  if (!model_.valid()) return -1;
   if (!observation.lower_seen)
     return observation.upper_seen ? ncc(model_.upper, observation.upper) : -1;
   if (!observation.upper_seen) return ncc(model_.lower, observation.lower);
@@ -128,7 +127,7 @@ double AppearanceModel::similarity(const PartHistograms& observation) const {
 }
 
 bool AppearanceModel::update(const PartHistograms& observation, double depth_ratio) {
-  if (!model_.valid || !observation.valid || depth_ratio < params_.gamma) return false;
+  if (!model_.valid() || !observation.valid() || depth_ratio < params_.gamma) return false;
   const double a = params_.learning_rate;
   cv::addWeighted(model_.upper, 1 - a, observation.upper, a, 0, model_.upper);
   cv::addWeighted(model_.lower, 1 - a, observation.lower, a, 0, model_.lower);
@@ -138,7 +137,7 @@ bool AppearanceModel::update(const PartHistograms& observation, double depth_rat
 std::vector<SearchHit> AppearanceModel::search(const cv::Rect2d& box, int max_shift_px,
                                                int max_hits) const {
   std::vector<SearchHit> hits;
-  if (!model_.valid || bin_image_.empty() || max_hits <= 0) return hits;
+  if (!model_.valid() || bin_image_.empty() || max_hits <= 0) return hits;
   const cv::Rect up = partRect(box, params_.upper_top, params_.upper_bottom);
   const cv::Rect lo = partRect(box, params_.lower_top, params_.lower_bottom);
   const int core = std::max(2, static_cast<int>(box.width * params_.width_share));
@@ -276,7 +275,7 @@ bool AppearanceModel::silhouetteExtent(double centre_px, double top_px, double b
 }
 
 double AppearanceModel::shirtTop(const cv::Rect2d& box, double from_px, double to_px) const {
-  if (!model_.valid || bin_image_.empty()) return -1;
+  if (!model_.valid() || bin_image_.empty()) return -1;
   const cv::Rect cols = partRect(cv::Rect2d(box.x, roi_.y, box.width, roi_.height), 0, 1);
   const int r0 = std::max(roi_.y, static_cast<int>(from_px));
   const int r1 = std::min(roi_.br().y, static_cast<int>(to_px));

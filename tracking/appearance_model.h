@@ -29,7 +29,7 @@ struct AppearanceParams {
 struct PartHistograms {
   cv::Mat upper, lower;
   bool upper_seen = false, lower_seen = false;
-  bool valid = false;
+  bool valid() const { return upper_seen && lower_seen; }
 };
 
 // A placement of the box found by local search, with the mean back-projected target likelihood
@@ -53,7 +53,7 @@ class AppearanceModel {
 
   // Starts the model from one observation.
   void init(const PartHistograms& observation);
-  bool initialized() const { return model_.valid; }
+  bool initialized() const { return model_.valid(); }
   const PartHistograms& model() const { return model_; }
   // Weighted NCC of the observation's parts with the model's, in [-1, 1]: of the part seen
   // alone when the other was not (a person cut off by the image's edge close up); -1 when

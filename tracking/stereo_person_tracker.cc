@@ -373,7 +373,7 @@ struct StereoPersonTracker::Impl {
     // Close up one body part may be out of the image, and the other's colours alone are weak
     // evidence (a wall can share a shirt's colours): enough only for a track that is held,
     // with a range measured at the prediction.
-    if (!c.parts.valid && (lost || bearing_only)) return;
+    if (!c.parts.valid() && (lost || bearing_only)) return;
     c.similarity = appearance.similarity(c.parts);
     // Unseen for a while, the target's gates have grown to hold other people and things: the
     // candidate must look like the target as a re-acquisition must.

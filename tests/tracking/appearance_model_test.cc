@@ -25,7 +25,7 @@ TEST(AppearanceModel, NccSeparatesRedFromBlueShirt) {
   blue.shirt = cv::Scalar(200, 60, 30);
   const PartHistograms a = describePerson(m, red);
   const PartHistograms b = describePerson(m, blue);
-  ASSERT_TRUE(a.valid && b.valid);
+  ASSERT_TRUE(a.valid() && b.valid());
   const double different = AppearanceModel::ncc(a.upper, b.upper);
   EXPECT_LT(different, 0.2);
   m.init(a);
@@ -82,7 +82,7 @@ TEST(AppearanceModel, APersonCutOffByTheImageIsComparedByThePartInView) {
   };
   const PartHistograms same = cutOff(red), other = cutOff(blue);
   ASSERT_TRUE(same.upper_seen && !same.lower_seen);
-  EXPECT_FALSE(same.valid);
+  EXPECT_FALSE(same.valid());
   EXPECT_GT(m.similarity(same), 0.9);
   EXPECT_LT(m.similarity(other), 0.2);
   EXPECT_NEAR(m.similarity(other), AppearanceModel::ncc(m.model().upper, other.upper), 1e-9);
