@@ -38,7 +38,8 @@ struct StereoPersonTracker::Impl {
   double last_confidence = 1;
   double reference_brightness = 0;  // the first frame's, for gain control
   cv::Mat head_colours;             // of the first frame's head (skin, hair): for the silhouette
-  double other_seen_s = -1e9;       // when a candidate was last outside the gate: someone else near
+  // When a candidate like the target was last outside the gate: someone else near.
+  double other_seen_s = -1e9;
 
   struct Candidate {
     cv::Rect2d hit_box;  // as the search or the detector found it
@@ -367,7 +368,12 @@ struct StereoPersonTracker::Impl {
         return;
     } else {
       c.d2 = kalman.mahalanobis2(c.p_O, c.R_O);
-      if (c.d2 > p.gate_chi2) return;
+      if (c.d2 > p.gate_chi2) {
+        // Not the target; whether it looks like it tells someone else at the target's range
+        // from a textured background.
+        c.similarity = appearance.similarity(appearance.describe(c.box));
+        return;
+      }
     }
     c.parts = appearance.describe(c.box);
     // Close up one body part may be out of the image, and the other's colours alone are weak
@@ -405,6 +411,13 @@ struct StereoPersonTracker::Impl {
     if (c.score == -std::numeric_limits<double>::infinity() || others.tracks().empty()) return;
     if (others.claims({c.p_O, c.R_O}, kalman.mahalanobis2(c.p_O, c.R_O)))
       c.score = -std::numeric_limits<double>::infinity();
+  }
+
+  // Whether another person's track lies within radius_m of p_O.
+  bool othersWithin(const Eigen::Vector2d& p_O, double radius_m) const {
+    return std::any_of(others.tracks().begin(), others.tracks().end(), [&](const OtherPeople::Track& t) {
+      return (t.kalman.position() - p_O).norm() < radius_m;
+    });
   }
 
   // This frame's detections of people other than the target, for their tracks: every candidate
@@ -535,7 +548,7 @@ struct StereoPersonTracker::Impl {
     for (auto& c : candidates) {
       evaluate(frame, odom, c, z_pred, gate_m, lost, t_unseen);
       rejectIfClaimed(c);
-      if (!lost && c.d2 > p.gate_chi2) other_seen_s = frame.stamp_s;
+      if (!lost && c.d2 > p.gate_chi2 && c.similarity >= p.min_similarity) other_seen_s = frame.stamp_s;
       if (c.score > -std::numeric_limits<double>::infinity() && (!best || c.score > best->score))
         best = &c;
     }
@@ -544,14 +557,19 @@ struct StereoPersonTracker::Impl {
     // by the candidate's own range, its appearance and the reach from where it was last seen.
     bool restart = false;
     if (!best && !lost) {
-      // Not nearer than the gate (a person nearer than the target at its bearing is what hides
-      // it), and with someone else about not more than restart_nearer_m nearer than the
-      // prediction: that person passing in front.
-      const double nearer = frame.stamp_s - other_seen_s < p.other_person_memory_s ? p.restart_nearer_m : gate_m;
+      // With someone else about, not nearer than the prediction by more than restart_nearer_m
+      // (that person passing in front); with another person's track near the candidate, not
+      // nearer than the gate (that person may hide the target); else as much nearer as the
+      // target could have walked since it was seen: the prediction walked on while the target
+      // stopped or turned back.
+      const bool someone_seen = frame.stamp_s - other_seen_s < p.other_person_memory_s;
       for (auto& c : candidates) {
         Candidate again = c;
         evaluate(frame, odom, again, z_pred, gate_m, true, t_unseen);
         rejectIfClaimed(again);
+        double nearer = someone_seen ? p.restart_nearer_m : gate_m;
+        if (!someone_seen && !othersWithin(again.p_O, p.restart_clear_m))
+          nearer = gate_m + p.max_target_speed_mps * t_unseen;
         if (again.score > -std::numeric_limits<double>::infinity() && again.z_m >= z_pred - nearer &&
             (!best || again.score > best->score)) {
           c = again;

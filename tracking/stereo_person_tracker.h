@@ -7,7 +7,7 @@
 // coasts on the prediction (occluded). While it coasts with nothing inside the range gate, a
 // candidate near the predicted bearing may restart the filter at its own range, as a lost track
 // would re-acquire, since the predicted range may be one a person passing in front pulled away
-// (never nearer than the gate, and with someone else about never nearer than the prediction).
+// (with someone else about never nearer than the prediction, or than the gate).
 // After lost_timeout_s it is lost and searches the whole frame, re-identifying the target by
 // appearance, a clean range and plausible position.
 
@@ -105,10 +105,16 @@ struct StereoPersonTrackerParams {
   double strict_after_unseen_s = 0.3;  // one after the target was unseen longer than this
   double max_target_speed_mps = 2.0;   // re-acquisition: reach from the last seen position
   double reacquire_reach_slack_m = 0.5;  // ... plus this
-  double restart_nearer_m = 0.1;   // coasting re-acquisition within other_person_memory_s of a
-  double other_person_memory_s = 1.0;  // candidate outside the gate (someone else at the target's
-                                   // range): not nearer than the prediction by more than this
-                                   // (nearer is that person passing in front)
+  // A coasting track's restart (re-acquisition at the candidate's own range): within
+  // other_person_memory_s of a candidate outside the gate that looks like the target (someone
+  // else at the target's range), not nearer than the prediction by more than restart_nearer_m
+  // (nearer is that person passing in front); else, with another person's track within
+  // restart_clear_m of the candidate, not nearer than the gate (that person may hide the
+  // target); with nobody about, nearer than the gate by as much as max_target_speed_mps walks
+  // in the time unseen (the prediction walked on while the target stopped or turned back).
+  double restart_nearer_m = 0.1;
+  double other_person_memory_s = 1.0;
+  double restart_clear_m = 1.0;
   // Candidate score: likelihood + w_sim * similarity + w_ratio * depth ratio - w_d2 * Mahalanobis^2.
   double score_similarity_weight = 0.25;
   double score_depth_ratio_weight = 0.1;

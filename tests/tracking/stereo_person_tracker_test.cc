@@ -169,6 +169,33 @@ TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetAtAnotherRange) {
   EXPECT_NEAR(e.p_CT.x(), -1.2, 0.2);
 }
 
+// The target walks away, is hidden while it stops and comes back a little, and is seen again
+// much nearer than its prediction, which walked on. With nobody else about, what stands at the
+// predicted bearing in the target's clothes is the target, at whatever range: the track
+// restarts there at once (not only once lost, 1.5 s later, while a robot drove on towards the
+// prediction and into the target).
+TEST_F(StereoPersonTrackerTest, RestartsAtOnceOnATargetFoundMuchNearerThanItsPrediction) {
+  SyntheticPerson p;
+  p.z_m = 2.5;
+  start(p);
+  for (int i = 0; i < 12; ++i) {
+    p.z_m += 0.08;  // 1.2 m/s away
+    ASSERT_TRUE(step({p}).seen) << "walking away, frame " << i;
+  }
+  TargetEstimate e;
+  for (int i = 0; i < 6; ++i) e = step({});
+  ASSERT_EQ(e.state, TrackState::kOccluded);
+  p.z_m = 3.0;  // stopped and came back: the prediction is near 4 m by now
+  ASSERT_GT(e.p_CT.z() - p.z_m, 0.7);
+  int frames = 0;
+  for (; frames < 10 && !(e = step({p})).seen; ++frames) {
+  }
+  EXPECT_LE(frames, 1) << "seen again only after " << frames << " frames";
+  e = step({p});
+  ASSERT_TRUE(e.seen);
+  EXPECT_NEAR(e.p_CT.z(), 3.0, 0.3);
+}
+
 // A target in a tracksuit, white stripes down shirt and trousers, comes back standing on a
 // white floor. The floor below its feet matches the trousers' histogram far less than the
 // trousers do, so it is not the rest of a nearer person. (Scored by the search's likelihood,
