@@ -567,9 +567,9 @@ struct StereoPersonTracker::Impl {
         Candidate again = c;
         evaluate(frame, odom, again, z_pred, gate_m, true, t_unseen);
         rejectIfClaimed(again);
-        double nearer = someone_seen ? p.restart_nearer_m : gate_m;
-        if (!someone_seen && !othersWithin(again.p_O, p.restart_clear_m))
-          nearer = gate_m + p.max_target_speed_mps * t_unseen;
+        double nearer = gate_m + p.max_target_speed_mps * t_unseen;
+        if (someone_seen) nearer = p.restart_nearer_m;
+        else if (othersWithin(again.p_O, p.restart_clear_m)) nearer = gate_m;
         if (again.score > -std::numeric_limits<double>::infinity() && again.z_m >= z_pred - nearer &&
             (!best || again.score > best->score)) {
           c = again;

@@ -7,7 +7,8 @@
 // coasts on the prediction (occluded). While it coasts with nothing inside the range gate, a
 // candidate near the predicted bearing may restart the filter at its own range, as a lost track
 // would re-acquire, since the predicted range may be one a person passing in front pulled away
-// (with someone else about never nearer than the prediction, or than the gate).
+// or the target stopped while the prediction walked on (never nearer than the target could have
+// come since it was seen, and with someone else about never nearer than the prediction).
 // After lost_timeout_s it is lost and searches the whole frame, re-identifying the target by
 // appearance, a clean range and plausible position.
 

@@ -171,9 +171,9 @@ TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetAtAnotherRange) {
 
 // The target walks away, is hidden while it stops and comes back a little, and is seen again
 // much nearer than its prediction, which walked on. With nobody else about, what stands at the
-// predicted bearing in the target's clothes is the target, at whatever range: the track
-// restarts there at once (not only once lost, 1.5 s later, while a robot drove on towards the
-// prediction and into the target).
+// predicted bearing in the target's clothes, as near as the target could have come, is the
+// target: the track restarts there at once (not only once lost, 1.5 s later, while a robot
+// drove on towards the prediction and into the target).
 TEST_F(StereoPersonTrackerTest, RestartsAtOnceOnATargetFoundMuchNearerThanItsPrediction) {
   SyntheticPerson p;
   p.z_m = 2.5;
