@@ -22,6 +22,11 @@ bool OtherPeople::claims(const PersonMeasurement& m, double target_d2) const {
   return false;
 }
 
+bool OtherPeople::anyWithin(const Eigen::Vector2d& p_O, double radius_m) const {
+  return std::any_of(tracks_.begin(), tracks_.end(),
+                     [&](const Track& t) { return (t.kalman.position() - p_O).norm() < radius_m; });
+}
+
 void OtherPeople::update(const std::vector<PersonMeasurement>& detections, double stamp_s,
                          const std::optional<Eigen::Vector2d>& target_p_O, const GroundKalman& target) {
   const double inf = std::numeric_limits<double>::infinity();

@@ -49,6 +49,8 @@ class OtherPeople {
   // gate, nearer it (Mahalanobis) than target_d2, m's squared Mahalanobis distance from the
   // target's prediction. Uses the tracks as predicted for this frame.
   bool claims(const PersonMeasurement& m, double target_d2) const;
+  // Whether a track's position lies within radius_m of p_O.
+  bool anyWithin(const Eigen::Vector2d& p_O, double radius_m) const;
   // This frame's detections of people other than the target: associated with the tracks jointly;
   // a detection left over that is no track's duplicate starts a track when the target was seen
   // this frame at target_p_O (and the detection is away from it and outside the target's gate).

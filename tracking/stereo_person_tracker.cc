@@ -368,19 +368,16 @@ struct StereoPersonTracker::Impl {
         return;
     } else {
       c.d2 = kalman.mahalanobis2(c.p_O, c.R_O);
-      if (c.d2 > p.gate_chi2) {
-        // Not the target; whether it looks like it tells someone else at the target's range
-        // from a textured background.
-        c.similarity = appearance.similarity(appearance.describe(c.box));
-        return;
-      }
     }
     c.parts = appearance.describe(c.box);
+    c.similarity = appearance.similarity(c.parts);
+    // Outside the gate it is not the target; whether it looks like it tells someone else at the
+    // target's range from a textured background.
+    if (!lost && c.d2 > p.gate_chi2) return;
     // Close up one body part may be out of the image, and the other's colours alone are weak
     // evidence (a wall can share a shirt's colours): enough only for a track that is held,
     // with a range measured at the prediction.
     if (!c.parts.valid() && (lost || bearing_only)) return;
-    c.similarity = appearance.similarity(c.parts);
     // Unseen for a while, the target's gates have grown to hold other people and things: the
     // candidate must look like the target as a re-acquisition must.
     const bool strict = lost || stale_bearing_only || t_unseen > p.strict_after_unseen_s;
@@ -411,13 +408,6 @@ struct StereoPersonTracker::Impl {
     if (c.score == -std::numeric_limits<double>::infinity() || others.tracks().empty()) return;
     if (others.claims({c.p_O, c.R_O}, kalman.mahalanobis2(c.p_O, c.R_O)))
       c.score = -std::numeric_limits<double>::infinity();
-  }
-
-  // Whether another person's track lies within radius_m of p_O.
-  bool othersWithin(const Eigen::Vector2d& p_O, double radius_m) const {
-    return std::any_of(others.tracks().begin(), others.tracks().end(), [&](const OtherPeople::Track& t) {
-      return (t.kalman.position() - p_O).norm() < radius_m;
-    });
   }
 
   // This frame's detections of people other than the target, for their tracks: every candidate
@@ -569,7 +559,7 @@ struct StereoPersonTracker::Impl {
         rejectIfClaimed(again);
         double nearer = gate_m + p.max_target_speed_mps * t_unseen;
         if (someone_seen) nearer = p.restart_nearer_m;
-        else if (othersWithin(again.p_O, p.restart_clear_m)) nearer = gate_m;
+        else if (others.anyWithin(again.p_O, p.restart_clear_m)) nearer = gate_m;
         if (again.score > -std::numeric_limits<double>::infinity() && again.z_m >= z_pred - nearer &&
             (!best || again.score > best->score)) {
           c = again;

@@ -124,6 +124,19 @@ TEST(OtherPeople, StartsTracksOnlyBesideASeenTargetAndAwayFromIt) {
   EXPECT_EQ(others.tracks().size(), 2u);
 }
 
+TEST(OtherPeople, SaysWhetherATrackIsWithinARadius) {
+  GroundKalman kf(GroundKalmanParams{3.0});
+  kf.init({3, 0}, kR);
+  OtherPeople others;
+  others.predict(0);
+  EXPECT_FALSE(others.anyWithin({3, 2}, 1.0));  // no tracks at all
+  others.update({{{3, 2}, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  ASSERT_EQ(others.tracks().size(), 1u);
+  EXPECT_TRUE(others.anyWithin({3.5, 2.5}, 1.0));   // 0.71 m away
+  EXPECT_FALSE(others.anyWithin({3.5, 2.5}, 0.5));
+  EXPECT_FALSE(others.anyWithin({3, 0}, 1.0));      // 2 m away
+}
+
 TEST(OtherPeople, DropsTracksUnseenForTheTimeoutOrMergedWithTheTarget) {
   OtherPeopleParams params;
   GroundKalman kf(params.kalman);
