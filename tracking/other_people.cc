@@ -1,5 +1,6 @@
 #include "tracking/other_people.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <limits>
 
@@ -15,11 +16,17 @@ void OtherPeople::predict(double stamp_s) {
 }
 
 bool OtherPeople::claims(const PersonMeasurement& m, double target_d2) const {
-  for (const auto& t : tracks_) {
+  return std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) {
     const double d2 = t.kalman.mahalanobis2(m.p_O, m.R_O);
-    if (d2 < params_.gate_chi2 && d2 < target_d2) return true;
-  }
-  return false;
+    return stamp_s_ - t.last_seen_s <= params_.claim_seen_s && d2 < params_.gate_chi2 && d2 < target_d2;
+  });
+}
+
+bool OtherPeople::claimsOutright(const PersonMeasurement& m) const {
+  return std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) {
+    return (t.kalman.position() - m.p_O).norm() < params_.duplicate_m &&
+           t.kalman.mahalanobis2(m.p_O, m.R_O) < params_.gate_chi2;
+  });
 }
 
 bool OtherPeople::anyWithin(const Eigen::Vector2d& p_O, double radius_m) const {
@@ -34,6 +41,9 @@ void OtherPeople::update(const std::vector<PersonMeasurement>& detections, doubl
   for (std::size_t i = 0; i < detections.size(); ++i)
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
       const double d2 = tracks_[k].kalman.mahalanobis2(detections[i].p_O, detections[i].R_O);
+      // With the target unseen, a detection its prediction explains better may be the target.
+      if (!target_p_O && target.initialized() && target.mahalanobis2(detections[i].p_O, detections[i].R_O) <= d2)
+        continue;
       if (d2 < params_.gate_chi2) cost[i][k] = d2;
     }
   const std::vector<int> match = assignMinCost(cost, params_.gate_chi2);
@@ -61,8 +71,15 @@ void OtherPeople::update(const std::vector<PersonMeasurement>& detections, doubl
       tracks_.push_back(t);
       known.push_back(d.p_O);
     }
+    // Not one seen lately that moves unlike the target: someone passing it.
     std::erase_if(tracks_, [&](const Track& t) {
-      return (t.kalman.position() - *target_p_O).norm() < params_.merge_m;
+      const Eigen::Vector2d dv = t.kalman.velocity() - target.velocity();
+      const Eigen::Matrix2d S = t.kalman.covariance().bottomRightCorner<2, 2>() +
+                                target.covariance().bottomRightCorner<2, 2>();
+      const bool passing = stamp_s - t.last_seen_s <= params_.passing_seen_s &&
+                           dv.norm() >= params_.passing_speed_mps &&
+                           dv.dot(S.inverse() * dv) >= params_.passing_chi2;
+      return !passing && (t.kalman.position() - *target_p_O).norm() < params_.merge_m;
     });
   }
 }

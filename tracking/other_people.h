@@ -24,7 +24,11 @@ struct OtherPeopleParams {
   double timeout_s = 1.0;          // a track unseen this long is dropped
   double spawn_separation_m = 0.6; // a new track starts only this far from the seen target
   double duplicate_m = 0.4;        // a detection this near a track's position is that person again
-  double merge_m = 0.3;            // a track this near the seen target is the target: dropped
+  double merge_m = 0.3;            // a track this near the seen target is the target: dropped,
+  double passing_speed_mps = 1.0;  // ... unless its velocity differs from the target's by this,
+  double passing_chi2 = 9.21;      // ... significantly (99 % for 2 degrees of freedom),
+  double passing_seen_s = 0.25;    // ... and it was seen within this: someone passing
+  double claim_seen_s = 0.5;       // a track unseen longer claims no detection from the target
   int max_tracks = 8;
 };
 
@@ -45,16 +49,21 @@ class OtherPeople {
 
   // Advances every track to stamp_s and drops those unseen for longer than the timeout.
   void predict(double stamp_s);
-  // Whether one of the tracks explains m better than the target does: m lies inside that track's
-  // gate, nearer it (Mahalanobis) than target_d2, m's squared Mahalanobis distance from the
-  // target's prediction. Uses the tracks as predicted for this frame.
+  // Whether one of the tracks seen lately explains m better than the target does: m lies inside
+  // that track's gate, nearer it (Mahalanobis) than target_d2, m's squared Mahalanobis distance
+  // from the target's prediction. Uses the tracks as predicted for this frame.
   bool claims(const PersonMeasurement& m, double target_d2) const;
+  // Whether m is a track's person without a target to compare with (the target lost): m lies
+  // inside a track's gate and within duplicate_m of its position.
+  bool claimsOutright(const PersonMeasurement& m) const;
   // Whether a track's position lies within radius_m of p_O.
   bool anyWithin(const Eigen::Vector2d& p_O, double radius_m) const;
   // This frame's detections of people other than the target: associated with the tracks jointly;
   // a detection left over that is no track's duplicate starts a track when the target was seen
   // this frame at target_p_O (and the detection is away from it and outside the target's gate).
-  // A track that has come within merge_m of the seen target is dropped.
+  // With the target unseen, a detection nearer the target's prediction than a track's (it may be
+  // the target) is not that track's. A track that has come within merge_m of the seen target is
+  // dropped, unless it passes the target (seen lately, moving clearly otherwise).
   void update(const std::vector<PersonMeasurement>& detections, double stamp_s,
               const std::optional<Eigen::Vector2d>& target_p_O, const GroundKalman& target);
   void clear() { tracks_.clear(); }

@@ -403,11 +403,14 @@ struct StereoPersonTracker::Impl {
   }
 
   // A candidate that passed the target's gates but that another person's track explains better
-  // (nearer its prediction than the target's): that person, whatever its clothes.
-  void rejectIfClaimed(Candidate& c) const {
+  // (nearer its prediction than the target's): that person, whatever its clothes. A lost
+  // target's prediction explains nothing: a candidate where another person's track stands (in
+  // its gate and near it) is that person.
+  void rejectIfClaimed(Candidate& c, bool lost) const {
     if (c.score == -std::numeric_limits<double>::infinity() || others.tracks().empty()) return;
-    if (others.claims({c.p_O, c.R_O}, kalman.mahalanobis2(c.p_O, c.R_O)))
-      c.score = -std::numeric_limits<double>::infinity();
+    const bool claimed = lost ? others.claimsOutright({c.p_O, c.R_O})
+                              : others.claims({c.p_O, c.R_O}, kalman.mahalanobis2(c.p_O, c.R_O));
+    if (claimed) c.score = -std::numeric_limits<double>::infinity();
   }
 
   // This frame's detections of people other than the target, for their tracks: every candidate
@@ -537,7 +540,7 @@ struct StereoPersonTracker::Impl {
     Candidate* best = nullptr;
     for (auto& c : candidates) {
       evaluate(frame, odom, c, z_pred, gate_m, lost, t_unseen);
-      rejectIfClaimed(c);
+      rejectIfClaimed(c, lost);
       if (!lost && c.d2 > p.gate_chi2 && c.similarity >= p.min_similarity) other_seen_s = frame.stamp_s;
       if (c.score > -std::numeric_limits<double>::infinity() && (!best || c.score > best->score))
         best = &c;
@@ -556,7 +559,7 @@ struct StereoPersonTracker::Impl {
       for (auto& c : candidates) {
         Candidate again = c;
         evaluate(frame, odom, again, z_pred, gate_m, true, t_unseen);
-        rejectIfClaimed(again);
+        rejectIfClaimed(again, false);
         double nearer = gate_m + p.max_target_speed_mps * t_unseen;
         if (someone_seen) nearer = p.restart_nearer_m;
         else if (others.anyWithin(again.p_O, p.restart_clear_m)) nearer = gate_m;

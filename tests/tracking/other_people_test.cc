@@ -160,5 +160,89 @@ TEST(OtherPeople, DropsTracksUnseenForTheTimeoutOrMergedWithTheTarget) {
   EXPECT_TRUE(others.tracks().empty());
 }
 
+TEST(OtherPeople, KeepsATrackThatPassesTheTargetMovingOtherwise) {
+  // The target walks away at 0.8 m/s; someone crosses at 1.3 m/s passing 0.15 m in front of it
+  // at 2 s, seen every frame. Within merge_m of the target but moving unlike it: not the target.
+  OtherPeopleParams params;
+  const Walk target_walk{{3, 0}, {0.8, 0}};
+  const Walk crosser{{3 + 0.8 * 2 - 0.15, 1.3 * 2}, {0, -1.3}};
+  GroundKalman target(params.kalman);
+  target.init(target_walk.at(0), kR);
+  OtherPeople others(params);
+  others.predict(0);
+  bool came_near = false;
+  for (int k = 1; k * kDt <= 2.5; ++k) {
+    const double t = k * kDt;
+    target.predict(kDt);
+    others.predict(t);
+    target.update(target_walk.at(t), kR);
+    // The crosser's first detection must start its track beside the seen target.
+    others.update({{crosser.at(t), kR}}, t, target_walk.at(t), target);
+    if (k == 1) continue;
+    ASSERT_EQ(others.tracks().size(), 1u) << "t = " << t;
+    came_near = came_near || (others.tracks()[0].kalman.position() - target_walk.at(t)).norm() < params.merge_m;
+  }
+  EXPECT_TRUE(came_near) << "the track never came within merge_m: the test would show nothing";
+  EXPECT_LT((others.tracks()[0].kalman.position() - crosser.at(2.5)).norm(), 0.2);
+}
+
+TEST(OtherPeople, ATrackUnseenForAWhileClaimsNothing) {
+  OtherPeopleParams params;
+  GroundKalman kf(params.kalman);
+  kf.init({3, 0}, kR);
+  OtherPeople others(params);
+  others.predict(0);
+  others.update({{{3, 2}, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  ASSERT_EQ(others.tracks().size(), 1u);
+  const PersonMeasurement there{{3, 2}, kR};
+  const double t_fresh = 0.5 * params.claim_seen_s, t_stale = params.claim_seen_s + kDt;
+  ASSERT_LT(t_stale, params.timeout_s);
+  others.predict(t_fresh);
+  EXPECT_TRUE(others.claims(there, 100));
+  others.predict(t_stale);
+  ASSERT_EQ(others.tracks().size(), 1u);
+  ASSERT_LT(others.tracks()[0].kalman.mahalanobis2(there.p_O, there.R_O), params.gate_chi2);
+  EXPECT_FALSE(others.claims(there, 100));
+}
+
+TEST(OtherPeople, ALostTargetIsNotFoundWhereAnotherPersonStands) {
+  OtherPeopleParams params;
+  GroundKalman kf(params.kalman);
+  kf.init({3, 0}, kR);
+  OtherPeople others(params);
+  others.predict(0);
+  others.update({{{3, 2}, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  // Unseen for a while: its gate has grown to hold points well away from it.
+  others.predict(0.6);
+  ASSERT_EQ(others.tracks().size(), 1u);
+  const PersonMeasurement at_it{{3.1, 2.1}, kR}, away{{3.6, 2}, kR};
+  ASSERT_LT(others.tracks()[0].kalman.mahalanobis2(away.p_O, away.R_O), params.gate_chi2);
+  EXPECT_TRUE(others.claimsOutright(at_it));
+  EXPECT_FALSE(others.claimsOutright(away));
+}
+
+TEST(OtherPeople, AnUnseenTargetsOwnDetectionDoesNotFeedAnotherTrack) {
+  OtherPeopleParams params;
+  GroundKalman kf(params.kalman);
+  kf.init({3, 0}, kR);
+  OtherPeople others(params);
+  others.predict(0);
+  others.update({{{3, 1.5}, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  ASSERT_EQ(others.tracks().size(), 1u);
+  // Both filters coast; the target is not seen this frame, and a detection lies nearer its
+  // prediction than the other track's, though inside that track's gate too.
+  const double t = 0.4;
+  kf.predict(t);
+  others.predict(t);
+  const PersonMeasurement target_like{{3, 0.6}, kR};
+  ASSERT_LT(others.tracks()[0].kalman.mahalanobis2(target_like.p_O, target_like.R_O), params.gate_chi2);
+  others.update({target_like}, t, std::nullopt, kf);
+  ASSERT_EQ(others.tracks().size(), 1u);
+  EXPECT_LT(others.tracks()[0].last_seen_s, t);
+  // Nearer the other track: that person's.
+  others.update({{{3, 1.45}, kR}}, t, std::nullopt, kf);
+  EXPECT_EQ(others.tracks()[0].last_seen_s, t);
+}
+
 }  // namespace
 }  // namespace followsim
