@@ -186,13 +186,23 @@ TEST(OtherPeople, KeepsATrackThatPassesTheTargetMovingOtherwise) {
   EXPECT_LT((others.tracks()[0].kalman.position() - crosser.at(2.5)).norm(), 0.2);
 }
 
-TEST(OtherPeople, ATrackUnseenForAWhileClaimsNothing) {
+// The target's filter at (3, 0), seen there at time 0 beside one other person, whose track
+// starts at p.
+struct OneOtherTrack {
   OtherPeopleParams params;
-  GroundKalman kf(params.kalman);
-  kf.init({3, 0}, kR);
-  OtherPeople others(params);
-  others.predict(0);
-  others.update({{{3, 2}, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  GroundKalman kf{params.kalman};
+  OtherPeople others{params};
+  explicit OneOtherTrack(const Eigen::Vector2d& p) {
+    kf.init({3, 0}, kR);
+    others.predict(0);
+    others.update({{p, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  }
+};
+
+TEST(OtherPeople, ATrackUnseenForAWhileClaimsNothing) {
+  OneOtherTrack f({3, 2});
+  const OtherPeopleParams& params = f.params;
+  OtherPeople& others = f.others;
   ASSERT_EQ(others.tracks().size(), 1u);
   const PersonMeasurement there{{3, 2}, kR};
   const double t_fresh = 0.5 * params.claim_seen_s, t_stale = params.claim_seen_s + kDt;
@@ -206,12 +216,9 @@ TEST(OtherPeople, ATrackUnseenForAWhileClaimsNothing) {
 }
 
 TEST(OtherPeople, ALostTargetIsNotFoundWhereAnotherPersonStands) {
-  OtherPeopleParams params;
-  GroundKalman kf(params.kalman);
-  kf.init({3, 0}, kR);
-  OtherPeople others(params);
-  others.predict(0);
-  others.update({{{3, 2}, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  OneOtherTrack f({3, 2});
+  const OtherPeopleParams& params = f.params;
+  OtherPeople& others = f.others;
   // Unseen for a while: its gate has grown to hold points well away from it.
   others.predict(0.6);
   ASSERT_EQ(others.tracks().size(), 1u);
@@ -222,12 +229,10 @@ TEST(OtherPeople, ALostTargetIsNotFoundWhereAnotherPersonStands) {
 }
 
 TEST(OtherPeople, AnUnseenTargetsOwnDetectionDoesNotFeedAnotherTrack) {
-  OtherPeopleParams params;
-  GroundKalman kf(params.kalman);
-  kf.init({3, 0}, kR);
-  OtherPeople others(params);
-  others.predict(0);
-  others.update({{{3, 1.5}, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+  OneOtherTrack f({3, 1.5});
+  const OtherPeopleParams& params = f.params;
+  GroundKalman& kf = f.kf;
+  OtherPeople& others = f.others;
   ASSERT_EQ(others.tracks().size(), 1u);
   // Both filters coast; the target is not seen this frame, and a detection lies nearer its
   // prediction than the other track's, though inside that track's gate too.
