@@ -38,14 +38,16 @@ void OtherPeople::update(const std::vector<PersonMeasurement>& detections, doubl
                          const std::optional<Eigen::Vector2d>& target_p_O, const GroundKalman& target) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<std::vector<double>> cost(detections.size(), std::vector<double>(tracks_.size(), inf));
-  for (std::size_t i = 0; i < detections.size(); ++i)
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    // With the target unseen, a detection its prediction explains better may be the target.
+    const double target_d2 = !target_p_O && target.initialized()
+                                 ? target.mahalanobis2(detections[i].p_O, detections[i].R_O)
+                                 : inf;
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
       const double d2 = tracks_[k].kalman.mahalanobis2(detections[i].p_O, detections[i].R_O);
-      // With the target unseen, a detection its prediction explains better may be the target.
-      if (!target_p_O && target.initialized() && target.mahalanobis2(detections[i].p_O, detections[i].R_O) <= d2)
-        continue;
-      if (d2 < params_.gate_chi2) cost[i][k] = d2;
+      if (d2 < params_.gate_chi2 && d2 < target_d2) cost[i][k] = d2;
     }
+  }
   const std::vector<int> match = assignMinCost(cost, params_.gate_chi2);
   // Positions before this frame's updates: what a left-over detection is compared with.
   std::vector<Eigen::Vector2d> known;

@@ -28,7 +28,7 @@ struct OtherPeopleParams {
   double passing_speed_mps = 1.0;  // ... unless its velocity differs from the target's by this,
   double passing_chi2 = 9.21;      // ... significantly (99 % for 2 degrees of freedom),
   double passing_seen_s = 0.25;    // ... and it was seen within this: someone passing
-  double claim_seen_s = 0.5;       // a track unseen longer claims no detection from the target
+  double claim_seen_s = 0.5;       // a track unseen longer claims nothing from a tracked target
   int max_tracks = 8;
 };
 
