@@ -29,6 +29,8 @@ struct OtherPeopleParams {
   double passing_chi2 = 9.21;      // ... significantly (99 % for 2 degrees of freedom),
   double passing_seen_s = 0.25;    // ... and it was seen within this: someone passing
   double claim_seen_s = 0.5;       // a track unseen longer claims nothing from a tracked target
+  int confirm_hits = 3;            // a track claims nothing until seen in this many frames (one
+                                   // detection is no track: its filter's wide start gates all)
   int max_tracks = 8;
 };
 
@@ -43,6 +45,7 @@ class OtherPeople {
   struct Track {
     GroundKalman kalman;
     double last_seen_s = 0;
+    int hits = 1;  // frames seen in, the first included
   };
 
   explicit OtherPeople(const OtherPeopleParams& params = {}) : params_(params) {}

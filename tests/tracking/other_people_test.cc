@@ -35,7 +35,7 @@ int crossInTurn(const Walk& target_walk, const Walk& other_walk, double seconds)
     const PersonMeasurement mine{target_walk.at(t), kR}, theirs{other_walk.at(t), kR};
     const double other_d2 = target.mahalanobis2(theirs.p_O, theirs.R_O);
     inside_target_gate += other_d2 < kGate;
-    if (k > 1) {
+    if (k > OtherPeopleParams{}.confirm_hits) {
       EXPECT_TRUE(others.claims(theirs, other_d2)) << "t = " << t;
       EXPECT_FALSE(others.claims(mine, target.mahalanobis2(mine.p_O, mine.R_O))) << "t = " << t;
     }
@@ -70,7 +70,7 @@ TEST(OtherPeople, ALookAlikeBesideThenPartingKeepsItsOwnTrack) {
     others.predict(t);
     const PersonMeasurement mine{target.at(t), kR};
     const PersonMeasurement theirs{t < 3 ? beside.at(t) : parting.at(t - 3), kR};
-    if (k > 1) {
+    if (k > OtherPeopleParams{}.confirm_hits) {
       EXPECT_TRUE(others.claims(theirs, kf.mahalanobis2(theirs.p_O, theirs.R_O))) << "t = " << t;
       EXPECT_FALSE(others.claims(mine, kf.mahalanobis2(mine.p_O, mine.R_O))) << "t = " << t;
     }
@@ -186,18 +186,56 @@ TEST(OtherPeople, KeepsATrackThatPassesTheTargetMovingOtherwise) {
   EXPECT_LT((others.tracks()[0].kalman.position() - crosser.at(2.5)).norm(), 0.2);
 }
 
-// The target's filter at (3, 0), seen there at time 0 beside one other person, whose track
-// starts at p.
+// The target's filter at (3, 0), seen there beside one other person standing at p, whose track
+// has been seen in confirm_hits frames, the last at time 0.
 struct OneOtherTrack {
   OtherPeopleParams params;
   GroundKalman kf{params.kalman};
   OtherPeople others{params};
   explicit OneOtherTrack(const Eigen::Vector2d& p) {
     kf.init({3, 0}, kR);
-    others.predict(0);
-    others.update({{p, kR}}, 0, Eigen::Vector2d(3, 0), kf);
+    for (int k = params.confirm_hits - 1; k >= 0; --k) {
+      others.predict(-k * kDt);
+      others.update({{p, kR}}, -k * kDt, Eigen::Vector2d(3, 0), kf);
+    }
   }
 };
+
+TEST(OtherPeople, AFreshTrackClaimsNothingUntilConfirmed) {
+  // The target stands at (3, 0), tracked for a second; someone steps in 1 m in front of it and
+  // is seen once. The next frame the target's detection reads nearer (partly hidden, its range
+  // pulled towards the other's), and the new track's filter, wide from its single start,
+  // explains it better than the target's settled one.
+  OtherPeopleParams params;
+  GroundKalman kf(params.kalman);
+  kf.init({3, 0}, kR);
+  for (int k = 1; k <= 15; ++k) {
+    kf.predict(kDt);
+    kf.update({3, 0}, kR);
+  }
+  const PersonMeasurement in_front{{2, 0}, kR};
+  OtherPeople others(params);
+  others.predict(0);
+  others.update({in_front}, 0, Eigen::Vector2d(3, 0), kf);
+  ASSERT_EQ(others.tracks().size(), 1u);
+  kf.predict(kDt);
+  others.predict(kDt);
+  const PersonMeasurement pulled{{2.45, 0}, kR};
+  const double target_d2 = kf.mahalanobis2(pulled.p_O, pulled.R_O);
+  const double track_d2 = others.tracks()[0].kalman.mahalanobis2(pulled.p_O, pulled.R_O);
+  ASSERT_LT(track_d2, target_d2) << "the track must explain it better, or the test shows nothing";
+  ASSERT_LT(track_d2, params.gate_chi2);
+  EXPECT_FALSE(others.claims(pulled, target_d2));
+  // Seen where it stands in confirm_hits frames, it claims what stands there.
+  for (int k = 1; k < params.confirm_hits; ++k) {
+    EXPECT_FALSE(others.claims(in_front, 100)) << "frame " << k;
+    EXPECT_FALSE(others.claimsOutright(in_front)) << "frame " << k;
+    others.update({in_front}, k * kDt, Eigen::Vector2d(3, 0), kf);
+    others.predict((k + 1) * kDt);
+  }
+  EXPECT_TRUE(others.claims(in_front, 100));
+  EXPECT_TRUE(others.claimsOutright(in_front));
+}
 
 TEST(OtherPeople, ATrackUnseenForAWhileClaimsNothing) {
   OneOtherTrack f({3, 2});
