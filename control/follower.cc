@@ -18,6 +18,7 @@ constexpr double kArriveTolerance_m = 0.05;   // last-seen point reached within 
 constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for along its path this long
 constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
 constexpr double kHeadingTolerance_rad = 0.1;
+constexpr double kStandingSweep_rad = 0.6;    // a target lost standing is looked for this far either side
 
 using planar::num;
 using planar::rotation;
@@ -167,6 +168,7 @@ void Follower::startSearch() {
   lost_at_s_ = t_s_;
   searching_ = false;
   search_sign_ = 1;
+  lost_standing_ = !velocity_.valid() || velocity_.velocity().norm() < kStandingSpeed_mps;
   // Where the target was walking to; a target standing still is looked for where it stood.
   heading_goal_rad_ = velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps
                           ? std::atan2(velocity_.velocity().y(), velocity_.velocity().x())
@@ -216,7 +218,11 @@ VelocityCommand Follower::turnToHeading(const Eigen::Vector2d& p_OR, double yaw_
     }
     searching_ = true;
   }
-  // Keep sweeping the way the robot was turning, slowly, until the timeout.
+  // A target lost while standing is most likely still there, behind whoever hid it: sweep to
+  // and fro about its last bearing. One lost walking: keep sweeping the way the robot was
+  // turning, slowly, until the timeout.
+  if (lost_standing_ && search_sign_ * wrapAngle(yaw_rad - heading_goal_rad_) >= kStandingSweep_rad)
+    search_sign_ = -search_sign_;
   return {0, search_sign_ * params_.search_turn_rate_radps};
 }
 

@@ -14,8 +14,9 @@
 // or coming closer, as far short as it then was: it may still stand there, unseen); turn in
 // place towards where the target would be had it walked on as it was walking (for up to 3 s
 // after the loss; a target slower than 0.2 m/s is looked for along its last bearing); then
-// sweep the same way at search_turn_rate_radps; stop lost_timeout_s after the loss. Never
-// seen: stopped.
+// sweep the same way at search_turn_rate_radps (a target lost standing: to and fro, 0.6 rad
+// either side of its last bearing, for it most likely stands hidden where it stood); stop
+// lost_timeout_s after the loss. Never seen: stopped.
 // Every command is rate-limited against the previous one and clamped to the limits.
 
 #include <Eigen/Core>
@@ -98,6 +99,7 @@ class Follower : public Controller {
                                         // towards the target's predicted position
   bool searching_ = false;              // heading reached: sweeping at search_turn_rate_radps
   double search_sign_ = 1;              // +1 sweeps left, -1 right
+  bool lost_standing_ = false;          // lost while standing still: sweeps about its last bearing
 };
 
 }  // namespace followsim

@@ -306,6 +306,30 @@ TEST(Follower, LostStandingTargetIsLookedForAlongItsLastBearing) {
   EXPECT_NEAR(wrap(sweep_start_yaw - last_bearing), 0.0, 0.15);
 }
 
+TEST(Follower, LostStandingTargetIsSweptForToAndFroAboutItsLastBearing) {
+  // A target standing still that vanishes is most likely hidden where it stood: the search
+  // sweeps either side of its last bearing, and does not turn away from it for good.
+  const FollowerParams p;
+  Follower follower(p);
+  Unicycle robot;
+  const Eigen::Vector2d target(4, 2);
+  for (int k = 0; k < 10 * 15; ++k)
+    robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
+  const double last_bearing = std::atan2(target.y() - robot.y, target.x() - robot.x);
+  double lowest = 0, highest = 0;
+  for (int k = 0; k * kDt < p.lost_timeout_s; ++k) {
+    robot.apply(follower.step(unseen(), robot.odom(), kDt), kDt);
+    const double off = wrap(robot.yaw - last_bearing);
+    lowest = std::min(lowest, off);
+    highest = std::max(highest, off);
+  }
+  // 0.6 rad either side, and what the turn-rate change limit adds at each reversal.
+  EXPECT_LT(highest, 0.7);
+  EXPECT_GT(lowest, -0.7);
+  EXPECT_GT(highest, 0.5) << "never looked to the left of where it stood";
+  EXPECT_LT(lowest, -0.5) << "never looked to the right of where it stood";
+}
+
 // A target that steps up to the robot and is lost there (too close to be seen whole) may
 // still stand there: the robot does not drive in to look for it.
 TEST(Follower, DoesNotDriveIntoATargetLostCloseUp) {
