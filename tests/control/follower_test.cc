@@ -287,7 +287,9 @@ TEST(Follower, LostTargetDrivesToLastSeenThenTurnsToItsHeadingThenStops) {
   EXPECT_NEAR((last_seen - robot.position()).norm(), stop_radius, 0.1);
 }
 
-TEST(Follower, LostStandingTargetIsLookedForAlongItsLastBearing) {
+TEST(Follower, LostStandingTargetIsLookedForAlongItsLastBearingThenToAndFroAboutIt) {
+  // A target standing still that vanishes is most likely hidden where it stood: the search
+  // faces its last bearing, then sweeps either side of it, and does not turn away for good.
   const FollowerParams p;
   Follower follower(p);
   Unicycle robot;
@@ -296,33 +298,18 @@ TEST(Follower, LostStandingTargetIsLookedForAlongItsLastBearing) {
     robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
   const double last_bearing = std::atan2(target.y() - robot.y, target.x() - robot.x);
   double sweep_start_yaw = 100;
-  for (int k = 0; k < 5 * 15 && sweep_start_yaw > 10; ++k) {
+  double lowest = 0, highest = 0;
+  for (int k = 0; k * kDt < p.lost_timeout_s; ++k) {
     const auto cmd = follower.step(unseen(), robot.odom(), kDt);
-    if (follower.mode() == FollowerMode::kTurningToHeading &&
+    if (sweep_start_yaw > 10 && follower.mode() == FollowerMode::kTurningToHeading &&
         std::abs(std::abs(cmd.omega_radps) - p.search_turn_rate_radps) < 1e-9)
       sweep_start_yaw = robot.yaw;
     robot.apply(cmd, kDt);
-  }
-  EXPECT_NEAR(wrap(sweep_start_yaw - last_bearing), 0.0, 0.15);
-}
-
-TEST(Follower, LostStandingTargetIsSweptForToAndFroAboutItsLastBearing) {
-  // A target standing still that vanishes is most likely hidden where it stood: the search
-  // sweeps either side of its last bearing, and does not turn away from it for good.
-  const FollowerParams p;
-  Follower follower(p);
-  Unicycle robot;
-  const Eigen::Vector2d target(4, 2);
-  for (int k = 0; k < 10 * 15; ++k)
-    robot.apply(follower.step(seen(target, robot), robot.odom(), kDt), kDt);
-  const double last_bearing = std::atan2(target.y() - robot.y, target.x() - robot.x);
-  double lowest = 0, highest = 0;
-  for (int k = 0; k * kDt < p.lost_timeout_s; ++k) {
-    robot.apply(follower.step(unseen(), robot.odom(), kDt), kDt);
     const double off = wrap(robot.yaw - last_bearing);
     lowest = std::min(lowest, off);
     highest = std::max(highest, off);
   }
+  EXPECT_NEAR(wrap(sweep_start_yaw - last_bearing), 0.0, 0.15);
   // 0.6 rad either side, and what the turn-rate change limit adds at each reversal.
   EXPECT_LT(highest, 0.7);
   EXPECT_GT(lowest, -0.7);
