@@ -52,12 +52,13 @@ class OtherPeople {
 
   // Advances every track to stamp_s and drops those unseen for longer than the timeout.
   void predict(double stamp_s);
-  // Whether one of the tracks seen lately explains m better than the target does: m lies inside
-  // that track's gate, nearer it (Mahalanobis) than target_d2, m's squared Mahalanobis distance
-  // from the target's prediction. Uses the tracks as predicted for this frame.
+  // Whether one of the confirmed tracks (seen in confirm_hits frames) seen lately explains m
+  // better than the target does: m lies inside that track's gate, nearer it (Mahalanobis) than
+  // target_d2, m's squared Mahalanobis distance from the target's prediction. Uses the tracks as
+  // predicted for this frame.
   bool claims(const PersonMeasurement& m, double target_d2) const;
-  // Whether m is a track's person without a target to compare with (the target lost): m lies
-  // inside a track's gate and within duplicate_m of its position.
+  // Whether m is a confirmed track's person without a target to compare with (the target lost):
+  // m lies inside that track's gate and within duplicate_m of its position.
   bool claimsOutright(const PersonMeasurement& m) const;
   // Whether a track's position lies within radius_m of p_O.
   bool anyWithin(const Eigen::Vector2d& p_O, double radius_m) const;
