@@ -18,7 +18,7 @@ constexpr double kArriveTolerance_m = 0.05;   // last-seen point reached within 
 constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for along its path this long
 constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
 constexpr double kHeadingTolerance_rad = 0.1;
-constexpr double kStandingSweep_rad = 0.6;    // a target lost standing is looked for this far either side
+constexpr double kStandingSweep_rad = 0.6;    // a target lost standing: sweep this far either side
 
 using planar::num;
 using planar::rotation;
@@ -170,9 +170,8 @@ void Follower::startSearch() {
   search_sign_ = 1;
   lost_standing_ = !velocity_.valid() || velocity_.velocity().norm() < kStandingSpeed_mps;
   // Where the target was walking to; a target standing still is looked for where it stood.
-  heading_goal_rad_ = velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps
-                          ? std::atan2(velocity_.velocity().y(), velocity_.velocity().x())
-                          : last_bearing_O_rad_;
+  heading_goal_rad_ = lost_standing_ ? last_bearing_O_rad_
+                                     : std::atan2(velocity_.velocity().y(), velocity_.velocity().x());
   // A target lost inside follow distance while standing or coming closer is still about where
   // it was, unseen: no nearer its last-seen point than the robot then was (driving in would run
   // into it). One walking away or across is looked for where it went.

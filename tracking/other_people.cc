@@ -18,14 +18,14 @@ void OtherPeople::predict(double stamp_s) {
 bool OtherPeople::claims(const PersonMeasurement& m, double target_d2) const {
   return std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) {
     const double d2 = t.kalman.mahalanobis2(m.p_O, m.R_O);
-    return t.hits >= params_.confirm_hits && stamp_s_ - t.last_seen_s <= params_.claim_seen_s &&
-           d2 < params_.gate_chi2 && d2 < target_d2;
+    return confirmed(t) && stamp_s_ - t.last_seen_s <= params_.claim_seen_s && d2 < params_.gate_chi2 &&
+           d2 < target_d2;
   });
 }
 
 bool OtherPeople::claimsOutright(const PersonMeasurement& m) const {
   return std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) {
-    return t.hits >= params_.confirm_hits && (t.kalman.position() - m.p_O).norm() < params_.duplicate_m &&
+    return confirmed(t) && (t.kalman.position() - m.p_O).norm() < params_.duplicate_m &&
            t.kalman.mahalanobis2(m.p_O, m.R_O) < params_.gate_chi2;
   });
 }

@@ -75,6 +75,8 @@ class OtherPeople {
   const std::vector<Track>& tracks() const { return tracks_; }
 
  private:
+  bool confirmed(const Track& t) const { return t.hits >= params_.confirm_hits; }
+
   OtherPeopleParams params_;
   std::vector<Track> tracks_;
   double stamp_s_ = 0;
