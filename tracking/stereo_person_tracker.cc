@@ -142,16 +142,43 @@ struct StereoPersonTracker::Impl {
     double z_m = 0;            // of the person's centre
     double ratio = 0;          // depth ratio R: share of the patches at that range (set when invalid too)
     int samples = 0;           // textured, matched patches
+    int inliers = 0;           // of them, at the range
     int closer = 0;            // of them, nearer than the gate: an occluder (with a prediction only)
+    double closer_top_px = std::numeric_limits<double>::infinity();  // the topmost one's centre row
+    double closer_z_m = 0;     // the range most of them agree on
     cv::Vec2d support{0, -1};  // columns the patches at the range span (lo > hi: too few of them)
+    bool above_occluder = false;  // read from the part of the box above an occluder
   };
 
   // Range of the person in box: the tightest patch cluster within the gate around expected_z_m
-  // (when > 0), or the dominant disparity otherwise.
+  // (when > 0), or the dominant disparity otherwise. A shorter person or furniture in front may
+  // hide the body from some row down: then the range comes from the part of the box above the
+  // topmost nearer patch (head and shoulders), when at least above_occluder_min_frac of the box
+  // shows there, and its depth ratio counts the hidden patches too (an occluded view: not learned).
+  // The occluder must stand nearer than the target could have come since its last range (else
+  // the nearer patches may be the target itself, come nearer than its prediction).
   RangeReading measureRange(const StereoFrame& frame, const cv::Rect2d& box, double expected_z_m,
                             double gate_m) {
-    RangeReading out;
     const cv::Rect2d region = depthRegion(box);
+    const RangeReading out = readRange(frame, region, expected_z_m, gate_m);
+    if (expected_z_m <= 0 || out.valid || out.closer == 0) return out;
+    const double reach = gate_m + p.max_target_speed_mps * (frame.stamp_s - last_range_s);
+    if (out.closer_z_m <= 0 || out.closer_z_m > expected_z_m - reach) return out;
+    const double cut = out.closer_top_px - 0.5 * region.height / range.params().grid.grid_rows;
+    if (cut - box.y < p.above_occluder_min_frac * box.height) return out;
+    RangeReading above = readRange(frame, cv::Rect2d(region.x, box.y, region.width, cut - box.y),
+                                   expected_z_m, gate_m);
+    if (above.inliers < p.min_range_patches) return out;
+    above.ratio = static_cast<double>(above.inliers) / (above.samples + out.closer);
+    above.closer += out.closer;
+    above.above_occluder = true;
+    return above;
+  }
+
+  // What the patches of one region read (measureRange() without the part above an occluder).
+  RangeReading readRange(const StereoFrame& frame, const cv::Rect2d& region, double expected_z_m,
+                         double gate_m) {
+    RangeReading out;
     double d_lo, d_hi;
     if (expected_z_m > 0) {
       const double zs = std::max(p.min_surface_range_m, expected_z_m - p.surface_to_centre_m);
@@ -179,7 +206,16 @@ struct StereoPersonTracker::Impl {
       for (const auto& s : samples)
         if (std::abs(s.disparity_px - d_ref) <= tol) in_gate.push_back(s);
       a = dominantDisparity(in_gate, std::max(p.min_disparity_tolerance_px, p.cluster_fraction * d_ref));
-      for (const auto& s : samples) out.closer += s.disparity_px > d_ref + tol;
+      std::vector<PatchSample> closer;
+      for (const auto& s : samples) {
+        if (s.disparity_px <= d_ref + tol) continue;
+        closer.push_back(s);
+        out.closer_top_px = std::min(out.closer_top_px, s.centre.y);
+      }
+      out.closer = static_cast<int>(closer.size());
+      const DepthAgreement occluder = dominantDisparity(closer, std::max(p.min_disparity_tolerance_px,
+                                                                         p.cluster_fraction * d_ref));
+      if (occluder.disparity_px > 0) out.closer_z_m = fB() / occluder.disparity_px + p.surface_to_centre_m;
       a.samples = static_cast<int>(samples.size());
       a.ratio = samples.empty() ? 0 : static_cast<double>(a.inliers) / samples.size();
     } else {
@@ -187,6 +223,7 @@ struct StereoPersonTracker::Impl {
     }
     out.ratio = a.ratio;
     out.samples = a.samples;
+    out.inliers = a.inliers;
     if (a.inliers >= p.min_range_patches) {
       const double tol = std::max(p.min_disparity_tolerance_px, p.cluster_fraction * a.disparity_px);
       out.support = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -351,6 +388,9 @@ struct StereoPersonTracker::Impl {
     }
     if (!lost && std::abs(z - z_pred) > gate_m) return;
     if (!lost && !bearing_only && ratio < p.min_depth_ratio) return;
+    // Above an occluder the box's colours are mostly the occluder's: the bearing is that of
+    // the patches at the target's range (its head and shoulders).
+    if (r.above_occluder) c.u_px = 0.5 * (r.support[0] + r.support[1]);
     if (lost && ratio < p.reacquire_depth_ratio) return;
     c.z_m = z;
     c.ratio = ratio;

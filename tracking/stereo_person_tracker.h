@@ -82,6 +82,8 @@ struct StereoPersonTrackerParams {
   double min_disparity_tolerance_px = 1.0;  // disparity tolerances are at least this (the
                                    // matcher's sub-pixel precision, a pixel size at any resolution)
   int min_range_patches = 3;       // patches a range needs (or a majority of the few textured ones)
+  double above_occluder_min_frac = 0.2;  // ... or, hidden below by something nearer, this share
+                                   // of the box above it with min_range_patches at the range
   double max_occluder_frac = 0.25; // bearing-only only while at most this share of the patches
                                    // (at least one) is nearer than the gate
 

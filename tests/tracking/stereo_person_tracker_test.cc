@@ -149,6 +149,52 @@ TEST_F(StereoPersonTrackerTest, KeepsTheTargetThroughSuddenChangesOfLight) {
       << "with gain " << with_gain.lowest_confidence << ", without " << without.lowest_confidence;
 }
 
+// A child stands in front of the waiting target for 3 s, hiding it from the chest down; the
+// target's shirt is smooth, so only its head and shoulders, above the child, have texture to
+// range. The target stays seen at its own range (and is not lost after 1.5 s unseen).
+TEST_F(StereoPersonTrackerTest, RangesATargetHiddenBelowTheChestFromItsHeadAndShoulders) {
+  struct Outcome {
+    int seen = 0, lost = 0;
+    double worst_range_error_m = 0, worst_centre_error_px = 0;  // of the frames seen
+  };
+  SyntheticPerson target;  // 3 m
+  target.plain_shirt = true;
+  SyntheticPerson child;
+  child.z_m = 2.2;
+  child.height_m = 1.05;
+  child.width_m = 0.6;
+  child.shirt = cv::Scalar(40, 160, 60);
+  child.pants = target.pants;  // dark trousers like the target's
+  const cv::Rect2d truth = personBox(context.calibration, target);
+  auto run = [&](Tracker& t) {
+    k = 0;
+    t.init(makeFrame(context.calibration, {target}, k), truth, Odometry{});
+    for (int i = 0; i < 10; ++i) EXPECT_TRUE(t.update(makeFrame(context.calibration, {target}, ++k), Odometry{}).seen);
+    Outcome o;
+    for (int i = 0; i < 45; ++i) {
+      const TargetEstimate e = t.update(makeFrame(context.calibration, {target, child}, ++k), Odometry{});
+      o.lost += e.state == TrackState::kLost;
+      if (!e.seen) continue;
+      ++o.seen;
+      o.worst_range_error_m = std::max(o.worst_range_error_m, std::abs(e.p_CT.z() - target.z_m));
+      o.worst_centre_error_px = std::max(o.worst_centre_error_px, std::abs((e.box.x + 0.5 * e.box.width) -
+                                                                           (truth.x + 0.5 * truth.width)));
+    }
+    return o;
+  };
+  const Outcome o = run(*tracker);
+  EXPECT_GE(o.seen, 40);
+  EXPECT_EQ(o.lost, 0);
+  EXPECT_LT(o.worst_range_error_m, 0.3);
+  EXPECT_LT(o.worst_centre_error_px, 20);
+  // Ranged from the hidden chest and legs only, it is lost: the test sees the rule work.
+  StereoPersonTrackerParams chest_down;
+  chest_down.above_occluder_min_frac = 2;
+  StereoPersonTracker without(context, chest_down);
+  const Outcome w = run(without);
+  EXPECT_GT(w.lost, 0) << "seen in " << w.seen << " frames";
+}
+
 TEST_F(StereoPersonTrackerTest, ReacquiresALostTargetAtAnotherRange) {
   SyntheticPerson p;  // 3 m
   start(p);

@@ -25,6 +25,7 @@ struct SyntheticPerson {
   double x_m = 0, z_m = 3;  // camera frame
   cv::Scalar shirt{30, 30, 200}, pants{90, 30, 30};  // BGR
   double height_m = 1.75, width_m = 0.5;
+  bool plain_shirt = false;  // smooth clothes: no texture on the shirt for stereo to match
 };
 
 // Box of a person standing on the floor 1 m below the camera.
@@ -63,7 +64,9 @@ inline StereoFrame makeFrame(const StereoCalibration& c, const std::vector<Synth
     const int split = static_cast<int>(0.52 * skin.rows);
     skin(cv::Rect(0, 0, skin.cols, split)).setTo(p.shirt);
     skin(cv::Rect(0, split, skin.cols, skin.rows - split)).setTo(p.pants);
-    skin(cv::Rect(0, 0, skin.cols, static_cast<int>(0.15 * skin.rows))).setTo(cv::Scalar(60, 90, 160));
+    const int head = static_cast<int>(0.15 * skin.rows);
+    skin(cv::Rect(0, 0, skin.cols, head)).setTo(cv::Scalar(60, 90, 160));
+    if (p.plain_shirt) noise(cv::Rect(0, head, skin.cols, split - head)).setTo(cv::Scalar::all(0));
     cv::add(skin, noise, skin);
     for (int k = 0; k < 2; ++k) {
       cv::Mat& img = k == 0 ? f.left : f.right;
