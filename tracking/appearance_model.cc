@@ -254,7 +254,7 @@ bool AppearanceModel::silhouetteExtent(double centre_px, double top_px, double b
   const int c_hi = std::min(roi_.br().x - 1, static_cast<int>(centre_px + max_half_px));
   const int c0 = std::clamp(static_cast<int>(centre_px), c_lo, c_hi);
   if (c_hi < c_lo) return false;
-  const int min_count = std::max(3, rows / 25);
+  const int min_count = std::max(3, static_cast<int>(params_.silhouette_min_share * rows));
   auto is_person_column = [&](int c) {
     int n = 0;
     for (int r = r0; r < r1; ++r) n += is_person[bin_image_.at<uchar>(r - roi_.y, c - roi_.x)];

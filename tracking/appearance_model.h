@@ -22,6 +22,7 @@ struct AppearanceParams {
   double upper_weight = 0.5;   // similarity = w * NCC(upper) + (1 - w) * NCC(lower)
   double learning_rate = 0.1;  // model <- (1 - rate) model + rate observation
   double gamma = 0.6;          // SOAB: update only when the depth ratio R >= gamma
+  double silhouette_min_share = 0.12;  // silhouetteExtent(): rows of a column in person colours
 };
 
 // Histograms of one person's box: 1 x bins, CV_32F, summing to 1 (each part seen when it had
@@ -75,9 +76,10 @@ class AppearanceModel {
   // Left and right edges (columns) of the person standing at column centre_px between rows
   // top_px and bottom_px, from a colour model of this frame alone: the colours of a central
   // strip (half-width core_half_px, surely the person) against those of the strips just beyond
-  // max_half_px either side (surely background). A column belongs to the person when enough of
-  // its pixels have person colours; arms, hair and a stride count as well as the clothes. False
-  // when the region has no pixels there.
+  // max_half_px either side (surely background). A column belongs to the person when at least
+  // silhouette_min_share of its rows have person colours; arms, hair and a stride count as well
+  // as the clothes, a thin band of the clothes' colours across the background (a skirting
+  // board, a dark monitor's edge) does not. False when the region has no pixels there.
   // also_person (a histogram, may be empty): colours that belong to the person wherever the
   // background strips hold next to none of them (skin and hair, which the core misses when the
   // head is out of view).

@@ -132,7 +132,9 @@ TEST(AppearanceModel, SilhouetteExtentTakesTheGivenColoursTheBackgroundLacks) {
   SyntheticPerson p;
   StereoFrame f = makeFrame(c, {p}, 0);
   const cv::Rect2d body = personBox(c, p);
-  const cv::Rect arm(static_cast<int>(body.x) - 40, static_cast<int>(body.y + 0.3 * body.height), 41, 12);
+  // An arm held a little away from the side: a strip of skin beside the body.
+  const cv::Rect arm(static_cast<int>(body.x) - 16, static_cast<int>(body.y + 0.3 * body.height), 17,
+                     static_cast<int>(0.35 * body.height));
   f.left(arm).setTo(cv::Scalar(120, 160, 225));
   AppearanceModel m;
   m.setFrame(f.left, cv::Rect(0, 0, f.left.cols, f.left.rows));
@@ -147,6 +149,35 @@ TEST(AppearanceModel, SilhouetteExtentTakesTheGivenColoursTheBackgroundLacks) {
   };
   EXPECT_NEAR(left_edge(cv::Mat()), body.x, 4);
   EXPECT_NEAR(left_edge(skin), arm.x, 4);
+}
+
+// A thin band in the trousers' colour runs across the background (a skirting board, a shelf's
+// edge, a dark strip along a wall): in every column beside the person a few rows hold the
+// person's colours, and they are not the person.
+TEST(AppearanceModel, SilhouetteExtentIgnoresAThinBandInThePersonsColoursBesideIt) {
+  const auto c = testCalibration();
+  const double fx = c.intrinsics.fx, z = 3.0;
+  SyntheticPerson p;
+  StereoFrame f = makeFrame(c, {p}, 0);
+  const cv::Rect2d body = personBox(c, p);
+  const int band_rows = static_cast<int>(0.06 * body.height);
+  const cv::Rect band(0, static_cast<int>(body.y + 0.85 * body.height), f.left.cols, band_rows);
+  // The band: the trousers' own pixels, repeated across the image, behind the person.
+  const cv::Rect pants(static_cast<int>(body.x), static_cast<int>(body.y + 0.7 * body.height),
+                       static_cast<int>(body.width), band_rows);
+  const cv::Mat person_part = f.left(cv::Rect(body) & band).clone(), texture = f.left(pants).clone();
+  for (int x = 0; x < f.left.cols; x += texture.cols) {
+    const cv::Rect to = cv::Rect(x, band.y, texture.cols, band_rows) & band;
+    texture(cv::Rect(0, 0, to.width, to.height)).copyTo(f.left(to));
+  }
+  person_part.copyTo(f.left(cv::Rect(body) & band));
+  AppearanceModel m;
+  m.setFrame(f.left, cv::Rect(0, 0, f.left.cols, f.left.rows));
+  double left = 0, right = 0;
+  ASSERT_TRUE(m.silhouetteExtent(body.x + 0.5 * body.width, body.y, body.br().y, 0.5 * fx * 0.16 / z,
+                                 0.5 * fx * 1.1 / z, &left, &right));
+  EXPECT_NEAR(left, body.x, 4);
+  EXPECT_NEAR(right, body.br().x, 4);
 }
 
 TEST(AppearanceModel, GainUndoesAGlobalDropInBrightness) {
