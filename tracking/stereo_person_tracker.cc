@@ -145,7 +145,7 @@ struct StereoPersonTracker::Impl {
     int inliers = 0;           // of them, at the range
     int closer = 0;            // of them, nearer than the gate: an occluder (with a prediction only)
     double closer_top_px = std::numeric_limits<double>::infinity();  // the topmost one's centre row
-    double closer_z_m = 0;     // the range most of them agree on
+    double closer_z_m = 0;     // the range most of them agree on (only without a range: else 0)
     cv::Vec2d support{0, -1};  // columns the patches at the range span (lo > hi: too few of them)
     bool above_occluder = false;  // read from the part of the box above an occluder
   };
@@ -161,9 +161,9 @@ struct StereoPersonTracker::Impl {
                             double gate_m) {
     const cv::Rect2d region = depthRegion(box);
     const RangeReading out = readRange(frame, region, expected_z_m, gate_m);
-    if (expected_z_m <= 0 || out.valid || out.closer == 0) return out;
     const double reach = gate_m + p.max_target_speed_mps * (frame.stamp_s - last_range_s);
-    if (out.closer_z_m <= 0 || out.closer_z_m > expected_z_m - reach) return out;
+    if (expected_z_m <= 0 || out.valid || out.closer_z_m <= 0 || out.closer_z_m > expected_z_m - reach)
+      return out;
     const double cut = out.closer_top_px - 0.5 * region.height / range.params().grid.grid_rows;
     if (cut - box.y < p.above_occluder_min_frac * box.height) return out;
     RangeReading above = readRange(frame, cv::Rect2d(region.x, box.y, region.width, cut - box.y),
@@ -213,9 +213,12 @@ struct StereoPersonTracker::Impl {
         out.closer_top_px = std::min(out.closer_top_px, s.centre.y);
       }
       out.closer = static_cast<int>(closer.size());
-      const DepthAgreement occluder = dominantDisparity(closer, std::max(p.min_disparity_tolerance_px,
-                                                                         p.cluster_fraction * d_ref));
-      if (occluder.disparity_px > 0) out.closer_z_m = fB() / occluder.disparity_px + p.surface_to_centre_m;
+      // The occluder's range matters only to a reading without a range (measureRange()).
+      if (a.inliers < p.min_range_patches) {
+        const DepthAgreement occluder = dominantDisparity(closer, std::max(p.min_disparity_tolerance_px,
+                                                                           p.cluster_fraction * d_ref));
+        if (occluder.disparity_px > 0) out.closer_z_m = fB() / occluder.disparity_px + p.surface_to_centre_m;
+      }
       a.samples = static_cast<int>(samples.size());
       a.ratio = samples.empty() ? 0 : static_cast<double>(a.inliers) / samples.size();
     } else {
@@ -388,10 +391,10 @@ struct StereoPersonTracker::Impl {
     }
     if (!lost && std::abs(z - z_pred) > gate_m) return;
     if (!lost && !bearing_only && ratio < p.min_depth_ratio) return;
+    if (lost && ratio < p.reacquire_depth_ratio) return;
     // Above an occluder the box's colours are mostly the occluder's: the bearing is that of
     // the patches at the target's range (its head and shoulders).
     if (r.above_occluder) c.u_px = 0.5 * (r.support[0] + r.support[1]);
-    if (lost && ratio < p.reacquire_depth_ratio) return;
     c.z_m = z;
     c.ratio = ratio;
     c.height_m = measureHeight(c.box, z);
