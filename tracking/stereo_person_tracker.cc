@@ -145,7 +145,8 @@ struct StereoPersonTracker::Impl {
     int inliers = 0;           // of them, at the range
     int closer = 0;            // of them, nearer than the gate: an occluder (with a prediction only)
     double closer_top_px = std::numeric_limits<double>::infinity();  // the topmost one's centre row
-    double closer_z_m = 0;     // the range most of them agree on (only without a range: else 0)
+    double closer_z_m = 0;     // the range most of them agree on (only with fewer than
+                               // min_range_patches at the range: else 0)
     cv::Vec2d support{0, -1};  // columns the patches at the range span (lo > hi: too few of them)
     bool above_occluder = false;  // read from the part of the box above an occluder
   };
@@ -213,7 +214,8 @@ struct StereoPersonTracker::Impl {
         out.closer_top_px = std::min(out.closer_top_px, s.centre.y);
       }
       out.closer = static_cast<int>(closer.size());
-      // The occluder's range matters only to a reading without a range (measureRange()).
+      // The occluder's range matters only to a reading without a range (measureRange()), which
+      // has fewer than min_range_patches at the range.
       if (a.inliers < p.min_range_patches) {
         const DepthAgreement occluder = dominantDisparity(closer, std::max(p.min_disparity_tolerance_px,
                                                                            p.cluster_fraction * d_ref));
