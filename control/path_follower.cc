@@ -27,6 +27,8 @@ constexpr double kStandstill_mps = 0.05;    // slower than this, the robot stand
 constexpr double kChord_s = 1.0;            // a candidate's velocity for the time to collision:
                                             // along its chord over this long
 constexpr double kPersonMatch_m = 0.05;     // a return this near a person's extent is theirs
+constexpr double kShortcutMargin_m = 0.1;   // a straight way keeps this much more off returns
+constexpr double kHeadAlongPathSpeed_mps = 0.3;  // a seen target: from this speed on, heading along the way
 constexpr double kEscapeAim_rad = std::numbers::pi / 3;  // out of a freeze, aim this far right of the path
 
 using planar::num;
@@ -151,23 +153,53 @@ void PathFollower::prune(const Eigen::Vector2d& p_OR) {
   crumbs_.erase(crumbs_.begin(), crumbs_.begin() + static_cast<std::ptrdiff_t>(reached));
 }
 
-std::vector<Eigen::Vector2d> PathFollower::path(const Eigen::Vector2d& p_OR, const Eigen::Vector2d& goal_O) const {
+std::vector<Eigen::Vector2d> PathFollower::path(const Odometry& odom, const Eigen::Vector2d& goal_O) const {
+  const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
   std::vector<Eigen::Vector2d> p{p_OR};
   for (const auto& c : crumbs_) p.push_back(c);
   p.push_back(goal_O);
-  return p;
+  if (!scanned_) return p;
+  // Pulled straight: from each corner on to the last point the scan leaves a straight way to.
+  const Eigen::Matrix2d R_RO = rotation(-odom.yaw_rad);
+  std::vector<Eigen::Vector2d> p_R;
+  p_R.reserve(p.size());
+  for (const auto& q : p) p_R.push_back(R_RO * (q - p_OR));
+  std::vector<Eigen::Vector2d> pulled{p_OR};
+  for (std::size_t i = 0; i + 1 < p.size();) {
+    std::size_t k = p.size() - 1;
+    while (k > i + 1 && !straightIsClear(p_R[i], p_R[k])) --k;
+    pulled.push_back(p[k]);
+    i = k;
+  }
+  return pulled;
+}
+
+bool PathFollower::straightIsClear(const Eigen::Vector2d& a_R, const Eigen::Vector2d& b_R) const {
+  const double len = (b_R - a_R).norm();
+  if (len < 1e-6) return true;
+  const Eigen::Vector2d u = (b_R - a_R) / len;
+  const double margin = params_.half_width_m + params_.clearance_m + kShortcutMargin_m;
+  for (const auto& q : points_R_) {
+    const Eigen::Vector2d r = q - a_R;
+    const double s = r.dot(u);  // returns beside or behind the way's start are the planner's
+    if (s > 0 && s <= len && std::abs(u.x() * r.y() - u.y() * r.x()) < margin) return false;
+  }
+  return true;
 }
 
 VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
-                                     const Eigen::Vector2d& p_RT) const {
+                                     const Eigen::Vector2d& p_RT, bool seen) const {
   const FollowerParams& f = params_.follower;
   const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
   const Eigen::Vector2d carrot_R = rotation(-odom.yaw_rad) * (alongPath(path_O, params_.lookahead_m) - p_OR);
   const double bearing = carrot_R.norm() > 1e-6 ? std::atan2(carrot_R.y(), carrot_R.x()) : 0.0;
-  const double along = pathLength(path_O);
   VelocityCommand c;
   if (following) {
     const double d = p_RT.norm();
+    // Seen (or coasting: as if seen where it would be by now), the target is as far as the camera
+    // sees it (a pillar it walks behind is no way the robot must go round to keep its distance);
+    // lost, as far as the way there.
+    const double along = seen ? d : pathLength(path_O);
     const Eigen::Vector2d u_R = d > 1e-6 ? Eigen::Vector2d(p_RT / d) : Eigen::Vector2d(1, 0);
     const Eigen::Vector2d v_RT =
         velocity_.valid() ? Eigen::Vector2d(rotation(-odom.yaw_rad) * velocity_.velocity()) : Eigen::Vector2d::Zero();
@@ -180,9 +212,14 @@ VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O,
     const double ramp = slow > s ? std::clamp((d - s) / (slow - s), 0.0, 1.0) : (d > s ? 1 : 0);
     if (c.v_mps > 0) c.v_mps = std::min({c.v_mps, braking, f.max_speed_mps * ramp});
     const double sideways = along > d + 0.3 || d < 1e-6 ? 0.0 : (u_R.x() * v_RT.y() - u_R.y() * v_RT.x()) / d;
-    c.omega_radps = f.heading_gain * bearing + sideways;
+    // Seen and held (not driving on), it faces the target, not the way round what stands
+    // between: a target crossing behind a pillar is kept in view; the way counts once it drives.
+    const double to_target = std::atan2(p_RT.y(), p_RT.x());
+    const double drive = seen ? std::clamp(c.v_mps / kHeadAlongPathSpeed_mps, 0.0, 1.0) : 1.0;
+    const double heading = to_target + drive * wrapAngle(bearing - to_target);
+    c.omega_radps = f.heading_gain * heading + sideways;
   } else {
-    const double left = along - f.last_seen_stop_m;
+    const double left = pathLength(path_O) - f.last_seen_stop_m;
     c.v_mps = std::min({f.max_speed_mps, f.distance_gain * left, std::sqrt(2 * f.max_accel_mps2 * std::max(0.0, left))});
     c.v_mps = std::max(c.v_mps, std::min(kCreepSpeed_mps, f.max_speed_mps));
     c.omega_radps = f.heading_gain * bearing;
@@ -196,6 +233,7 @@ void PathFollower::readScan(const PlanarScan& scan, const Odometry& odom, const 
   points_R_.clear();
   person_.clear();
   walkers_.clear();
+  scanned_ = !scan.empty();
   if (scan.empty()) return;
   const bool fresh = scan.stamp_s != last_scan_stamp_s_;
   last_scan_stamp_s_ = scan.stamp_s;
@@ -411,8 +449,8 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
   Eigen::Vector2d coast_p_RT{0, 0};
   if (usable) {
     behaviour_ = Mode::kFollowing;
-    path_O = path(p_OR, last_seen_p_OT_);
-    preferred = wanted(path_O, odom, true, target.p_RT);
+    path_O = path(odom, last_seen_p_OT_);
+    preferred = wanted(path_O, odom, true, target.p_RT, target.seen);
   } else if (!has_last_seen_) {
     behaviour_ = Mode::kStopped;
   } else if ((behaviour_ == Mode::kFollowing || behaviour_ == Mode::kCoasting) && velocity_.valid() &&
@@ -421,8 +459,8 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     behaviour_ = Mode::kCoasting;
     const Eigen::Vector2d predicted_O = last_seen_p_OT_ + velocity_.velocity() * (t_s_ - last_seen_s_);
     coast_p_RT = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
-    path_O = path(p_OR, predicted_O);
-    preferred = wanted(path_O, odom, true, coast_p_RT);
+    path_O = path(odom, predicted_O);
+    preferred = wanted(path_O, odom, true, coast_p_RT, true);
   } else {
     // Lost (following, coasting, yielding or blocked until now): go where it was last seen.
     if (behaviour_ == Mode::kFollowing || behaviour_ == Mode::kCoasting) {
@@ -434,11 +472,11 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     }
     if (behaviour_ != Mode::kStopped && t_s_ - lost_at_s_ >= f.lost_timeout_s - 1e-9) behaviour_ = Mode::kStopped;
     if (behaviour_ == Mode::kGoingToLastSeen) {
-      path_O = path(p_OR, last_seen_p_OT_);
+        path_O = path(odom, last_seen_p_OT_);
       if (pathLength(path_O) <= f.last_seen_stop_m + kArriveTolerance_m)
         behaviour_ = Mode::kTurningToHeading;
       else
-        preferred = wanted(path_O, odom, false, Eigen::Vector2d::Zero());
+        preferred = wanted(path_O, odom, false, Eigen::Vector2d::Zero(), false);
     }
     if (behaviour_ == Mode::kTurningToHeading) {
       const double e = wrapAngle(heading_goal_rad_ - odom.yaw_rad);

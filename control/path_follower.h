@@ -6,12 +6,18 @@
 //
 // - Breadcrumbs: the target's seen positions in the odometry frame, one every crumb_spacing_m;
 //   crumbs the robot has come within crumb_reached_m of are dropped, with every older one. The
-//   path runs robot -> crumbs -> target (or, once the target is lost, the last place it was seen).
-// - Speed: the Follower's distance law (control/follower.h) on the distance along the path, so a
-//   target that has turned a corner is not "near" through the wall: (target speed) +
-//   distance_gain * (path length - follow_distance_m), capped to brake to a stop at stop_short_m
-//   inside follow_distance_m, and by the Follower's ramp on the straight distance to the target.
-//   Heading: heading_gain * bearing of the carrot, the point lookahead_m along the path.
+//   path runs robot -> crumbs -> target (or, once the target is lost, the last place it was seen),
+//   pulled straight over the scan: from the robot and from each corner on, straight to the last
+//   point that no return comes within half_width_m + clearance_m + 0.1 m of the line to. In the
+//   open that is the straight line: a tracker's estimates scatter, and their crumbs zigzag.
+// - Speed: the Follower's distance law (control/follower.h) on the straight distance while the
+//   target is seen or coasting (seen behind a pillar, it is that far), on the distance along the
+//   path once it is lost (a target that has turned a corner is not "near" through the wall):
+//   (target speed) + distance_gain * (distance - follow_distance_m), capped to brake to a stop at
+//   stop_short_m inside follow_distance_m, and by the Follower's ramp on the straight distance.
+//   Heading: heading_gain * bearing of the carrot, the point lookahead_m along the path; seen (or
+//   coasting) and asked for under 0.3 m/s, turned that much of the way back towards the target,
+//   so that it stays in view while the robot waits.
 // - Local planner (dynamic window approach, Fox, Burgard & Thrun 1997): the (v, omega) pairs
 //   reachable within one step under the acceleration limits, each held for horizon_s, are tested
 //   against the scan with the robot's rectangular footprint grown by clearance_m; a pair is
@@ -118,11 +124,19 @@ class PathFollower : public Controller {
  private:
   void remember(const Eigen::Vector2d& p_OT);
   void prune(const Eigen::Vector2d& p_OR);
-  // The path from the robot, odometry frame: the robot, the crumbs, the goal.
-  std::vector<Eigen::Vector2d> path(const Eigen::Vector2d& p_OR, const Eigen::Vector2d& goal_O) const;
-  // What the speed and heading law asks for (before the planner and the limits).
+  // The path from the robot, odometry frame: the robot, the crumbs, the goal. With a scan, pulled
+  // straight: from the robot, and from each corner on, straight to the last of them that the scan
+  // leaves a straight way to. So its length is about the shortest way round what is in between:
+  // the crumbs of a tracker's noisy estimates zigzag, and a target crossing behind a pillar walks
+  // a way that bends back; followed crumb by crumb, the robot would close in too near.
+  std::vector<Eigen::Vector2d> path(const Odometry& odom, const Eigen::Vector2d& goal_O) const;
+  // Whether no scan return lies within the footprint's half width (plus clearance and a margin)
+  // of the straight line from a_R to b_R (robot frame), past a_R.
+  bool straightIsClear(const Eigen::Vector2d& a_R, const Eigen::Vector2d& b_R) const;
+  // What the speed and heading law asks for (before the planner and the limits); seen: the target
+  // is in the camera's view now.
   VelocityCommand wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
-                         const Eigen::Vector2d& p_RT) const;
+                         const Eigen::Vector2d& p_RT, bool seen) const;
   // The obstacle returns in the robot frame now, and the people among them (fresh scans update
   // the tracks). Returns within target_mask_m of target_R (when given) are the target's and left out.
   void readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R, double target_mask_m);
@@ -156,6 +170,7 @@ class PathFollower : public Controller {
   // This step's scan returns, robot frame, and whether each is a person's.
   std::vector<Eigen::Vector2d> points_R_;
   std::vector<char> person_;
+  bool scanned_ = false;  // this step had a scan
   ScanPeople people_;
   struct Walker {
     Eigen::Vector2d p_R, v_R;  // robot frame now

@@ -427,6 +427,60 @@ TEST(PathFollower, FollowsInTheOpenAsTheFollowerDoes) {
   EXPECT_EQ(ours.modeName(), "following");
 }
 
+// A tracker's estimates scatter about the target; the crumbs laid at them zigzag, and a path
+// through them is longer than the way there: in the open it is not followed, so the robot keeps
+// follow distance as the Follower does instead of closing in.
+TEST(PathFollower, KeepsFollowDistanceInTheOpenWhenTheEstimatesScatter) {
+  const Walk walk{{{2, 0}, {9, 3}, {16, 0}}, 1.0, 1.0};
+  PathFollower ours{PathFollowerParams{}};
+  Follower plain{FollowerParams{}};
+  Robot a, b;
+  double sum_a = 0, sum_b = 0;
+  int n = 0, k = 0;
+  for (double t = 0; t < 16; t += kDt, ++k) {
+    const Eigen::Vector2d target = walk.at(t);
+    const Eigen::Vector2d scatter(0.15 * ((k * 7) % 5 - 2) / 2.0, 0.2 * ((k * 3) % 4 - 1.5) / 1.5);
+    World2D seen_world;
+    seen_world.discs.push_back({target, 0.2});
+    a.apply(ours.step(seen(target + scatter, a), a.odom(), scanOf(seen_world, a), kDt));
+    b.apply(plain.step(seen(target + scatter, b), b.odom(), kDt));
+    if (t > 5) {
+      sum_a += (target - a.position()).norm();
+      sum_b += (target - b.position()).norm();
+      ++n;
+    }
+  }
+  EXPECT_NEAR(sum_a / n, sum_b / n, 0.1) << "path follower " << sum_a / n << " m, follower " << sum_b / n << " m";
+}
+
+// The robot holds its place 1.6 m in front of a pillar while the target, at follow distance,
+// walks across 0.8 m behind it: the scan has no straight way to the target, but the target is
+// seen (here throughout, as a camera above the pillar's line would) and no nearer than follow
+// distance, so the robot stays put and keeps facing it instead of turning to the way round.
+TEST(PathFollower, FacesASeenTargetCrossingBehindAPillarInsteadOfTheWayRound) {
+  World2D w;
+  w.discs.push_back({{1.6, 0}, 0.3});
+  const Walk walk{{{2.4, 1.4}, {2.4, -2.0}}, 0.7, 1.0};
+  PathFollowerParams p;
+  p.follower.follow_distance_m = (walk.points[0] - Eigen::Vector2d(0, 0)).norm();
+  PathFollower follower{p};
+  Robot robot;
+  robot.yaw = std::atan2(walk.points[0].y(), walk.points[0].x());
+  double worst_off_rad = 0, nearest_pillar_m = kInf;
+  for (double t = 0; t < 5.5; t += kDt) {
+    const Eigen::Vector2d target = walk.at(t);
+    World2D seen_world = w;
+    seen_world.discs.push_back({target, 0.2});
+    robot.apply(follower.step(seen(target, robot), robot.odom(), scanOf(seen_world, robot), kDt));
+    const Eigen::Vector2d r = target - robot.position();
+    worst_off_rad = std::max(worst_off_rad, std::abs(std::remainder(std::atan2(r.y(), r.x()) - robot.yaw, 2 * std::numbers::pi)));
+    nearest_pillar_m = std::min(nearest_pillar_m, (w.discs[0].c - robot.position()).norm());
+  }
+  // 0.5 rad: inside a 640 x 480 camera's half field of view at fovy 60 degrees (0.66 rad).
+  EXPECT_LT(worst_off_rad, 0.5) << "the target left the view";
+  EXPECT_GT(nearest_pillar_m, 1.3) << "the robot drove up to the pillar";
+}
+
 TEST(PathFollower, PrunesCrumbsItHasPassed) {
   const Walk walk{{{2, 0}, {10, 0}}, 1.0, 0.5};
   PathFollower follower{PathFollowerParams{}};
