@@ -472,7 +472,7 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     }
     if (behaviour_ != Mode::kStopped && t_s_ - lost_at_s_ >= f.lost_timeout_s - 1e-9) behaviour_ = Mode::kStopped;
     if (behaviour_ == Mode::kGoingToLastSeen) {
-        path_O = path(odom, last_seen_p_OT_);
+      path_O = path(odom, last_seen_p_OT_);
       if (pathLength(path_O) <= f.last_seen_stop_m + kArriveTolerance_m)
         behaviour_ = Mode::kTurningToHeading;
       else

@@ -76,9 +76,6 @@ constexpr double kResumeAfterS = 0.5;
 // Camera settings not drawn.
 constexpr int kImageWidthPx = 640, kImageHeightPx = 480;
 constexpr double kFovyDeg = 60, kCameraRateHz = 15, kRobotMaxSpeedMps = 1.2;
-// The robot's laser, for the path follower to get round pillars and corners by: the one the
-// hand-written path-follower scenes carry (README, "Obstacle scan and the path follower").
-constexpr const char* kRobotScan = "{source: laser, beams: 360, fov_deg: 360, range_max: 10, noise_sigma: 0.01, height: 0.27}";
 // Squat and turn stops need room on the route behind them: at least this many legs.
 constexpr double kMinLegForStopM = 2.0;
 
@@ -1106,10 +1103,10 @@ std::string sceneYaml(const Scene& scene, const std::string& template_name, cons
   out << fmt::format("camera: {{width: {}, height: {}, fovy_deg: {}, baseline: {}, mount_height: {}, rate_hz: {}}}\n",
                      kImageWidthPx, kImageHeightPx, num(kFovyDeg), num(scene.baseline_m), num(scene.mount_height_m),
                      num(kCameraRateHz));
-  out << fmt::format("robot: {{start: [{}, {}, {}], max_speed: {}, scan: {}}}\n", num(scene.robot.x()),
-                     num(scene.robot.y()), num(scene.robot.z() * kDegPerRad), num(kRobotMaxSpeedMps), kRobotScan);
+  out << fmt::format("robot: {{start: [{}, {}, {}], max_speed: {}}}\n", num(scene.robot.x()), num(scene.robot.y()),
+                     num(scene.robot.z() * kDegPerRad), num(kRobotMaxSpeedMps));
   out << "tracker: {type: stereo}\n";
-  out << "controller: {type: path_follower, follow_distance: " << num(scene.follow_distance_m);
+  out << "controller: {follow_distance: " << num(scene.follow_distance_m);
   if (scene.max_omega_radps) out << ", max_omega: " << num(*scene.max_omega_radps);
   if (scene.search_turn_rate_radps) out << ", search_turn_rate: " << num(*scene.search_turn_rate_radps);
   if (scene.last_seen_stop_m) out << ", last_seen_stop: " << num(*scene.last_seen_stop_m);
