@@ -134,7 +134,7 @@ class PathFollower : public Controller {
   // of the straight line from a_R to b_R (robot frame), past a_R.
   bool straightIsClear(const Eigen::Vector2d& a_R, const Eigen::Vector2d& b_R) const;
   // What the speed and heading law asks for (before the planner and the limits); seen: the target
-  // is in the camera's view now.
+  // is in the camera's view now, or coasting (followed as if seen where it would be by now).
   VelocityCommand wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
                          const Eigen::Vector2d& p_RT, bool seen) const;
   // The obstacle returns in the robot frame now, and the people among them (fresh scans update

@@ -453,10 +453,11 @@ TEST(PathFollower, KeepsFollowDistanceInTheOpenWhenTheEstimatesScatter) {
   EXPECT_NEAR(sum_a / n, sum_b / n, 0.1) << "path follower " << sum_a / n << " m, follower " << sum_b / n << " m";
 }
 
-// The robot holds its place 1.6 m in front of a pillar while the target, at follow distance,
-// walks across 0.8 m behind it: the scan has no straight way to the target, but the target is
-// seen (here throughout, as a camera above the pillar's line would) and no nearer than follow
-// distance, so the robot stays put and keeps facing it instead of turning to the way round.
+// The robot waits 1.6 m in front of a pillar while the target, at follow distance, walks across
+// 0.8 m behind it: the scan has no straight way to the target, but the target is seen (here
+// throughout, as a camera above the pillar's line would) and no farther than follow distance until
+// it is past the pillar, so the robot does not drive up to the pillar and keeps facing the target
+// instead of turning to the way round.
 TEST(PathFollower, FacesASeenTargetCrossingBehindAPillarInsteadOfTheWayRound) {
   World2D w;
   w.discs.push_back({{1.6, 0}, 0.3});
