@@ -199,19 +199,19 @@ VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O,
     // Seen (or coasting: as if seen where it would be by now), the target is as far as the camera
     // sees it (a pillar it walks behind is no way the robot must go round to keep its distance);
     // lost, as far as the way there.
-    const double along = seen ? d : pathLength(path_O);
+    const double way_m = seen ? d : pathLength(path_O);  // what the distance law runs on
     const Eigen::Vector2d u_R = d > 1e-6 ? Eigen::Vector2d(p_RT / d) : Eigen::Vector2d(1, 0);
     const Eigen::Vector2d v_RT =
         velocity_.valid() ? Eigen::Vector2d(rotation(-odom.yaw_rad) * velocity_.velocity()) : Eigen::Vector2d::Zero();
     // The target's speed along its own path, as the Follower's feedforward away from the robot.
-    const double away = along > d + 0.3 ? v_RT.norm() : v_RT.dot(u_R);
-    c.v_mps = std::clamp(away + f.distance_gain * (along - f.follow_distance_m), -f.max_reverse_mps, f.max_speed_mps);
+    const double away = way_m > d + 0.3 ? v_RT.norm() : v_RT.dot(u_R);
+    c.v_mps = std::clamp(away + f.distance_gain * (way_m - f.follow_distance_m), -f.max_reverse_mps, f.max_speed_mps);
     const double stop_at_m = std::max(f.slow_distance_m, f.follow_distance_m - f.stop_short_m);
-    const double braking = std::sqrt(2 * f.max_accel_mps2 * std::max(0.0, along - stop_at_m));
+    const double braking = std::sqrt(2 * f.max_accel_mps2 * std::max(0.0, way_m - stop_at_m));
     const double s = f.safety_distance_m, slow = f.slow_distance_m;
     const double ramp = slow > s ? std::clamp((d - s) / (slow - s), 0.0, 1.0) : (d > s ? 1 : 0);
     if (c.v_mps > 0) c.v_mps = std::min({c.v_mps, braking, f.max_speed_mps * ramp});
-    const double sideways = along > d + 0.3 || d < 1e-6 ? 0.0 : (u_R.x() * v_RT.y() - u_R.y() * v_RT.x()) / d;
+    const double sideways = way_m > d + 0.3 || d < 1e-6 ? 0.0 : (u_R.x() * v_RT.y() - u_R.y() * v_RT.x()) / d;
     // Seen and held (not driving on), it faces the target, not the way round what stands
     // between: a target crossing behind a pillar is kept in view; the way counts once it drives.
     const double to_target = std::atan2(p_RT.y(), p_RT.x());
