@@ -19,6 +19,7 @@ constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for al
 constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
 constexpr double kHeadingTolerance_rad = 0.1;
 constexpr double kStandingSweep_rad = 0.6;    // a target lost standing: sweep this far either side
+constexpr double kGoingRound_radps = 0.1;     // a target whose bearing turns faster goes round the robot
 
 using planar::num;
 using planar::rotation;
@@ -161,6 +162,8 @@ void Follower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR
   last_seen_distance_m_ = r.norm();
 
   velocity_.add(t_s_, p_OT);
+  bearings_.push_back({t_s_, last_bearing_O_rad_});
+  while (t_s_ - bearings_.front().t_s > TargetVelocityFit::kWindow_s) bearings_.pop_front();
 }
 
 void Follower::startSearch() {
@@ -181,6 +184,28 @@ void Follower::startSearch() {
                            (v.norm() < kStandingSpeed_mps || away <= -kStandingSpeed_mps);
   search_stop_m_ = still_there ? std::max(params_.last_seen_stop_m, last_seen_distance_m_)
                                : params_.last_seen_stop_m;
+  // Which way round the robot the target was going, from the least-squares slope of its bearing
+  // alone: close up, where it is lost walking past, its range (and so its velocity) is least
+  // sure, its bearing is not.
+  around_sign_ = 0;
+  const double span_s = bearings_.back().t_s - bearings_.front().t_s;
+  if (!lost_standing_ && span_s >= TargetVelocityFit::kMinSpan_s) {
+    const auto turned = [&](const Bearing& s) { return wrapAngle(s.bearing_rad - bearings_.front().bearing_rad); };
+    double mean_t = 0, mean_b = 0;
+    for (const auto& s : bearings_) {
+      mean_t += s.t_s;
+      mean_b += turned(s);
+    }
+    mean_t /= bearings_.size();
+    mean_b /= bearings_.size();
+    double stt = 0, stb = 0;
+    for (const auto& s : bearings_) {
+      stt += (s.t_s - mean_t) * (s.t_s - mean_t);
+      stb += (s.t_s - mean_t) * (turned(s) - mean_b);
+    }
+    const double rate_radps = stb / stt;
+    if (std::abs(rate_radps) >= kGoingRound_radps) around_sign_ = rate_radps > 0 ? 1 : -1;
+  }
 }
 
 VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
@@ -210,16 +235,22 @@ VelocityCommand Follower::turnToHeading(const Eigen::Vector2d& p_OR, double yaw_
       const Eigen::Vector2d r = last_seen_p_OT_ + velocity_.velocity() * lost_for_s - p_OR;
       heading_goal_rad_ = r.norm() > 0.1 ? std::atan2(r.y(), r.x()) : std::atan2(velocity_.velocity().y(), velocity_.velocity().x());
     }
-    const double e = wrapAngle(heading_goal_rad_ - yaw_rad);
+    double e = wrapAngle(heading_goal_rad_ - yaw_rad);
+    // The turn goes the way the target was going round the robot, even where the other way is
+    // shorter: a prediction from a range error lands on the wrong side, and one passing behind
+    // the robot would flip the shorter way.
+    if (around_sign_ * e < -kHeadingTolerance_rad) e += around_sign_ * 2 * std::numbers::pi;
     if (std::abs(e) > kHeadingTolerance_rad || lost_for_s < kPredictHorizon_s) {
       search_sign_ = e > 0 ? 1 : -1;
       return {0, params_.heading_gain * e};
     }
     searching_ = true;
+    if (around_sign_ != 0) search_sign_ = around_sign_;
   }
   // A target lost while standing is most likely still there, behind whoever hid it: sweep to
-  // and fro about its last bearing. One lost walking: keep sweeping the way the robot was
-  // turning, slowly, until the timeout.
+  // and fro about its last bearing. One lost walking: keep sweeping, slowly, until the timeout,
+  // the way it was going round the robot (walking straight away or towards it: the way the
+  // robot was turning).
   if (lost_standing_ && search_sign_ * wrapAngle(yaw_rad - heading_goal_rad_) >= kStandingSweep_rad)
     search_sign_ = -search_sign_;
   return {0, search_sign_ * params_.search_turn_rate_radps};

@@ -13,13 +13,15 @@
 // last_seen_stop_m short of it (or, for a target lost inside follow_distance_m while standing
 // or coming closer, as far short as it then was: it may still stand there, unseen); turn in
 // place towards where the target would be had it walked on as it was walking (for up to 3 s
-// after the loss; a target slower than 0.2 m/s is looked for along its last bearing); then
-// sweep the same way at search_turn_rate_radps (a target lost standing: to and fro, 0.6 rad
-// either side of its last bearing, for it most likely stands hidden where it stood); stop
-// lost_timeout_s after the loss. Never seen: stopped.
+// after the loss; a target slower than 0.2 m/s is looked for along its last bearing), the way
+// round that the target's bearing was turning in its last second seen (faster than 0.1 rad/s),
+// even where the other way is shorter; then sweep the same way at search_turn_rate_radps (a
+// target lost standing: to and fro, 0.6 rad either side of its last bearing, for it most
+// likely stands hidden where it stood); stop lost_timeout_s after the loss. Never seen: stopped.
 // Every command is rate-limited against the previous one and clamped to the limits.
 
 #include <Eigen/Core>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -100,6 +102,12 @@ class Follower : public Controller {
   bool searching_ = false;              // heading reached: sweeping at search_turn_rate_radps
   double search_sign_ = 1;              // +1 sweeps left, -1 right
   bool lost_standing_ = false;          // lost while standing still: sweeps about its last bearing
+  struct Bearing {
+    double t_s, bearing_rad;
+  };
+  std::deque<Bearing> bearings_;        // last_bearing_O_rad_ over the velocity fit's window
+  double around_sign_ = 0;              // lost walking round the robot: +1 to its left, -1 right;
+                                        // else 0
 };
 
 }  // namespace followsim

@@ -317,6 +317,71 @@ TEST(Follower, LostStandingTargetIsLookedForAlongItsLastBearingThenToAndFroAbout
   EXPECT_LT(lowest, -0.5) << "never looked to the right of where it stood";
 }
 
+// A robot that turns too slowly to keep a target walking back past it loses it on one side,
+// close up, where the camera sees too little of a person to place it well. These are what the
+// stereo tracker reported in the generated leaving_view_hall_2 (train seed 2) in the last 1.4 s
+// before the target, passing on the right, was lost: its bearing in the robot frame drifted
+// to the middle and its range fell fast, so a prediction from them passes the robot on the
+// left. Seen from the odometry frame the bearing still turned right; the search must too.
+TEST(Follower, LooksForATargetLostWalkingPastTheWayItWentRoundTheRobot) {
+  struct Input {
+    bool seen;
+    Eigen::Vector2d p_RT;
+    Odometry odom;  // x, y, yaw
+  };
+  const std::vector<Input> inputs{
+      {true, {1.6768, -0.7504}, {4.4528, 0.0011, -0.2403}},
+      {true, {1.6793, -0.7884}, {4.4699, -0.0032, -0.2587}},
+      {true, {1.6808, -0.8196}, {4.4905, -0.0089, -0.2765}},
+      {true, {1.6834, -0.8448}, {4.5153, -0.0161, -0.2944}},
+      {true, {1.6808, -0.8512}, {4.5450, -0.0255, -0.3128}},
+      {true, {1.6681, -0.8413}, {4.5779, -0.0364, -0.3306}},
+      {true, {1.6477, -0.8118}, {4.6146, -0.0494, -0.3484}},
+      {true, {1.6114, -0.7808}, {4.6565, -0.0650, -0.3667}},
+      {true, {1.5689, -0.7553}, {4.7010, -0.0826, -0.3845}},
+      {true, {1.5307, -0.7453}, {4.7444, -0.1006, -0.4029}},
+      {true, {1.4666, -0.6867}, {4.7852, -0.1184, -0.4214}},
+      {true, {1.3766, -0.5922}, {4.8207, -0.1347, -0.4392}},
+      {false, {1.3327, -0.5235}, {4.8518, -0.1497, -0.4571}},
+      {true, {1.1860, -0.4576}, {4.8854, -0.1666, -0.4755}},
+      {true, {1.0941, -0.4139}, {4.9159, -0.1826, -0.4934}},
+      {true, {1.0452, -0.4110}, {4.9423, -0.1971, -0.5112}},
+      {true, {1.0168, -0.4056}, {4.9654, -0.2103, -0.5296}},
+      {true, {1.0033, -0.4013}, {4.9837, -0.2213, -0.5474}},
+      {true, {0.9855, -0.3803}, {4.9982, -0.2303, -0.5652}},
+      {true, {0.9668, -0.3703}, {5.0091, -0.2373, -0.5835}},
+      {true, {0.9284, -0.3112}, {5.0159, -0.2419, -0.6013}},
+      {true, {0.8679, -0.2463}, {5.0191, -0.2441, -0.6191}}};
+  FollowerParams p;  // as the generated scene's: a slow turn
+  p.follow_distance_m = 1.714;
+  p.max_omega_radps = 0.3;
+  p.search_turn_rate_radps = 0.3;
+  Follower follower(p);
+  for (const auto& in : inputs) {
+    TargetInRobot t;
+    t.has_position = true;
+    t.seen = in.seen;
+    t.state = in.seen ? TrackState::kTracking : TrackState::kOccluded;
+    t.p_RT = in.p_RT;
+    follower.step(t, in.odom, kDt);
+  }
+  ASSERT_EQ(follower.mode(), FollowerMode::kFollowing);
+  Unicycle robot;
+  robot.x = inputs.back().odom.x_m;
+  robot.y = inputs.back().odom.y_m;
+  robot.yaw = inputs.back().odom.yaw_rad;
+  const double yaw_at_loss = robot.yaw;
+  double most_left_rad = 0;
+  for (int k = 0; k * kDt < p.lost_timeout_s; ++k) {
+    robot.apply(follower.step(unseen(), robot.odom(), kDt), kDt);
+    most_left_rad = std::max(most_left_rad, robot.yaw - yaw_at_loss);
+  }
+  EXPECT_LT(most_left_rad, 0.01) << "turned left, the way the target did not go";
+  // Right all the way at the slow turn rate, as far round as the target went: in the scene the
+  // robot found it again 1.7 rad to the right of where it lost it.
+  EXPECT_LT(robot.yaw - yaw_at_loss, -1.5);
+}
+
 // A target that steps up to the robot and is lost there (too close to be seen whole) may
 // still stand there: the robot does not drive in to look for it.
 TEST(Follower, DoesNotDriveIntoATargetLostCloseUp) {
