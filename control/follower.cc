@@ -162,8 +162,8 @@ void Follower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR
   last_seen_distance_m_ = r.norm();
 
   velocity_.add(t_s_, p_OT);
-  bearings_.push_back({t_s_, last_bearing_O_rad_});
-  while (t_s_ - bearings_.front().t_s > TargetVelocityFit::kWindow_s) bearings_.pop_front();
+  unwrapped_bearing_rad_ += wrapAngle(last_bearing_O_rad_ - unwrapped_bearing_rad_);
+  bearing_fit_.add(t_s_, {unwrapped_bearing_rad_, 0});
 }
 
 void Follower::startSearch() {
@@ -184,26 +184,12 @@ void Follower::startSearch() {
                            (v.norm() < kStandingSpeed_mps || away <= -kStandingSpeed_mps);
   search_stop_m_ = still_there ? std::max(params_.last_seen_stop_m, last_seen_distance_m_)
                                : params_.last_seen_stop_m;
-  // Which way round the robot the target was going, from the least-squares slope of its bearing
-  // alone: close up, where it is lost walking past, its range (and so its velocity) is least
-  // sure, its bearing is not.
+  // Which way round the robot the target was going, from the slope of its bearing alone: close
+  // up, where it is lost walking past, its range (and so its velocity) is least sure, its
+  // bearing is not.
   around_sign_ = 0;
-  const double span_s = bearings_.back().t_s - bearings_.front().t_s;
-  if (!lost_standing_ && span_s >= TargetVelocityFit::kMinSpan_s) {
-    const auto turned = [&](const Bearing& s) { return wrapAngle(s.bearing_rad - bearings_.front().bearing_rad); };
-    double mean_t = 0, mean_b = 0;
-    for (const auto& s : bearings_) {
-      mean_t += s.t_s;
-      mean_b += turned(s);
-    }
-    mean_t /= bearings_.size();
-    mean_b /= bearings_.size();
-    double stt = 0, stb = 0;
-    for (const auto& s : bearings_) {
-      stt += (s.t_s - mean_t) * (s.t_s - mean_t);
-      stb += (s.t_s - mean_t) * (turned(s) - mean_b);
-    }
-    const double rate_radps = stb / stt;
+  if (!lost_standing_ && bearing_fit_.valid()) {
+    const double rate_radps = bearing_fit_.velocity().x();
     if (std::abs(rate_radps) >= kGoingRound_radps) around_sign_ = rate_radps > 0 ? 1 : -1;
   }
 }

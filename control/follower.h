@@ -21,7 +21,6 @@
 // Every command is rate-limited against the previous one and clamped to the limits.
 
 #include <Eigen/Core>
-#include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -102,10 +101,9 @@ class Follower : public Controller {
   bool searching_ = false;              // heading reached: sweeping at search_turn_rate_radps
   double search_sign_ = 1;              // +1 sweeps left, -1 right
   bool lost_standing_ = false;          // lost while standing still: sweeps about its last bearing
-  struct Bearing {
-    double t_s, bearing_rad;
-  };
-  std::deque<Bearing> bearings_;        // last_bearing_O_rad_ over the velocity fit's window
+  double unwrapped_bearing_rad_ = 0;    // last_bearing_O_rad_ without its jumps at +-pi
+  TargetVelocityFit bearing_fit_;       // of unwrapped_bearing_rad_ (as x): its rate, the same
+                                        // least-squares line over the same window
   double around_sign_ = 0;              // lost walking round the robot: +1 to its left, -1 right;
                                         // else 0
 };
