@@ -229,6 +229,7 @@ struct Route {
   double start_wait_s = 0;
   double speed_mps = 1;
   std::vector<Vec2> points;
+  std::vector<double> speeds_mps;            // per point: the walk to it (0: speed_mps)
   std::vector<std::vector<PathStep>> after;  // per point: steps once it is reached
   size_t keep_legs = 0;                      // legs an event relies on (never trimmed)
 
@@ -237,7 +238,7 @@ struct Route {
     if (start_wait_s > 0) path.push_back(Wait{start_wait_s});
     const size_t n = std::min(points.size(), up_to_point == std::string::npos ? points.size() : up_to_point + 1);
     for (size_t k = 0; k < n; ++k) {
-      path.push_back(WalkTo{points[k], speed_mps});
+      path.push_back(WalkTo{points[k], speeds_mps[k] > 0 ? speeds_mps[k] : speed_mps});
       if (k + 1 < n || with_last_after) path.insert(path.end(), after[k].begin(), after[k].end());
     }
     return path;
@@ -247,7 +248,16 @@ struct Route {
     line.insert(line.end(), points.begin(), points.end());
     return line;
   }
-  void push(const Vec2& p) { points.push_back(p); after.emplace_back(); }
+  void push(const Vec2& p, double speed = 0) {
+    points.push_back(p);
+    speeds_mps.push_back(speed);
+    after.emplace_back();
+  }
+  void pop() {
+    points.pop_back();
+    speeds_mps.pop_back();
+    after.pop_back();
+  }
 };
 
 // The target's motion sampled in time, with the distance walked.
@@ -486,8 +496,7 @@ bool fitDuration(Scene& scene) {
     const double end = PersonScript(scene.targetConfig()).endTime();
     if (end + G::kTailS <= G::kMaxDurationS) return true;
     if (scene.route.points.size() <= std::max<size_t>(1, scene.route.keep_legs)) return false;
-    scene.route.points.pop_back();
-    scene.route.after.pop_back();
+    scene.route.pop();
   }
 }
 
@@ -811,22 +820,44 @@ bool drawSideBySide(Context& ctx, Scene& scene) {
 }
 
 // The target walks away, steps aside and walks back past the robot, out of its view.
+// Seconds the target is out of the image of a robot standing at robot_at, first facing the
+// target's first point and then turning towards it at most turn_radps (the horizontal field of
+// view of kFovyDeg at kImageWidthPx x kImageHeightPx, widened by the body's radius).
+double outOfViewS(const PersonConfig& target, double from_s, double to_s, const Vec2& robot_at, double turn_radps) {
+  const PersonScript script(target);
+  const double half_fov = std::atan(std::tan(kFovyDeg / 2 / kDegPerRad) * kImageWidthPx / kImageHeightPx);
+  const Vec2 first = script.at(from_s).position - robot_at;
+  double yaw = angleOf(first), out_s = 0;
+  for (double t = from_s; t <= to_s; t += kTimelineStepS) {
+    const Vec2 v = script.at(t).position - robot_at;
+    const double off = wrap(angleOf(v) - yaw);
+    yaw += std::clamp(off, -turn_radps * kTimelineStepS, turn_radps * kTimelineStepS);
+    if (std::abs(wrap(angleOf(v) - yaw)) > half_fov + std::atan2(bodyRadiusM(target.height_m), v.norm()))
+      out_s += kTimelineStepS;
+  }
+  return out_s;
+}
+
 bool drawLeaveView(Context& ctx, Scene& scene) {
   using L = LeaveViewRanges;
   SeededDraws& d = ctx.draws;
   const bool room = ctx.world.name == "room";
   const double away = room ? d.uniform(L::kRoomAwayMinM, L::kRoomAwayMaxM) : d.uniform(L::kAwayMinM, L::kAwayMaxM);
   double aside = d.uniform(L::kSideMinM, L::kSideMaxM);
-  const double past = room ? d.uniform(L::kRoomPastMinM, L::kRoomPastMaxM) : d.uniform(L::kPastMinM, L::kPastMaxM);
+  const double pass_mps = d.uniform(L::kPassMinMps, L::kPassMaxMps);
+  const double behind = d.uniform(L::kBehindMinM, L::kBehindMaxM);
+  const double wait_s = d.uniform(L::kWaitMinS, L::kWaitMaxS);
+  double on = room ? d.uniform(L::kRoomOnMinM, L::kRoomOnMaxM) : d.uniform(L::kOnMinM, L::kOnMaxM);
   const double side = d.sign();
   const Vec2 heading = dir(scene.robot.z());
   const Vec2 n = side * left(heading);
-  const Vec2 robot(scene.robot.x(), scene.robot.y());
   const Vec2 p1 = scene.route.start + away * heading;
+  // Where the robot stands when the target turns: the follow distance behind it.
+  const Vec2 robot_at = p1 - scene.follow_distance_m * heading;
   const double r = bodyRadiusM(G::kHeightMaxM) + kOtherMarginM;
   if (!ctx.clear(scene.route.start, p1, r)) return false;
   // Stepping aside as far as drawn, or less where walls or pillars are nearer.
-  const double back = (p1 - robot).dot(heading) + past;
+  const double back = scene.follow_distance_m + behind;
   const auto fits = [&](double a) {
     return ctx.clear(p1, p1 + a * n, r) && ctx.clear(p1 + a * n, p1 + a * n - back * heading, r);
   };
@@ -834,20 +865,36 @@ bool drawLeaveView(Context& ctx, Scene& scene) {
   if (aside < L::kSideShortestM) return false;
   const Vec2 p2 = p1 + aside * n;
   const Vec2 p3 = p2 - back * heading;
-  scene.route.push(p1);
-  scene.route.push(p2);
-  scene.route.push(p3);
-  scene.route.keep_legs = 3;
-  extendRoute(ctx, scene.route, angleOf(-heading), drawWalkS(ctx) / 3, -G::kTurnMaxDeg, G::kTurnMaxDeg, kOtherMarginM);
+  while (on >= L::kOnShortestM && !ctx.clear(p3, p3 - on * heading, r)) on *= kShortenFactor;
+  if (on < L::kOnShortestM) return false;
+  Route route = scene.route;
+  route.push(p1);
+  route.push(p2);
+  route.push(p3, pass_mps);
+  route.after.back() = {Wait{wait_s}};
+  route.push(p3 - on * heading);
+  Scene trial = scene;
+  trial.route = route;
+  // From the step aside (p2) to the end of the stand behind the robot.
+  const double out_s = outOfViewS(trial.targetConfig(), arrivalS(trial, 1), arrivalS(trial, 2) + wait_s, robot_at,
+                                  L::kRobotTurnRadps);
+  if (out_s < L::kMinOutOfViewS) return false;
+  scene.route = route;
+  scene.route.keep_legs = 4;
   scene.max_omega_radps = L::kRobotTurnRadps;
   scene.search_turn_rate_radps = L::kRobotTurnRadps;
   scene.params["away_m"] = away;
   scene.params["aside_m"] = aside;
-  scene.params["past_m"] = past;
+  scene.params["pass_speed_mps"] = pass_mps;
+  scene.params["behind_m"] = behind;
+  scene.params["wait_s"] = wait_s;
+  scene.params["on_m"] = on;
+  scene.params["out_of_view_s"] = out_s;
   scene.story.push_back(fmt::format(
-      "The target walks {:.1f} m away, steps {:.2f} m to its {} and walks back past the robot and {:.1f} m "
-      "beyond it; the robot turns at most {:.1f} rad/s, so the target leaves the image and must be found again.",
-      away, aside, side > 0 ? "left" : "right", past, L::kRobotTurnRadps));
+      "The target walks {:.1f} m away, steps {:.2f} m to its {}, hurries back past the robot at {:.1f} m/s and "
+      "stops {:.1f} m behind it; the robot turns at most {:.1f} rad/s, so the target leaves the image (for "
+      "about {:.1f} s) and must be found again. It stands {:.1f} s, then walks on {:.1f} m the way it came.",
+      away, aside, side > 0 ? "left" : "right", pass_mps, behind, L::kRobotTurnRadps, out_s, wait_s, on));
   return true;
 }
 

@@ -164,14 +164,24 @@ struct LightRanges {  // illumination, mixture
   static constexpr double kHoldMinS = 4, kHoldMaxS = 8;          // before the lights come back
 };
 struct LeaveViewRanges {  // leaving_view
-  // The target walks away kAway*, steps kSide* to one side and walks back past the robot and on
-  // kPast* behind it (room: kRoom*), faster than this robot (turning at most kRobotTurnRadps) can turn.
+  // The target walks kAway* away (room: kRoomAway*), steps kSide* to one side, hurries back past
+  // the robot at kPass* and stops kBehind* behind where the robot stands (about the follow
+  // distance from it), faster than this robot (turning at most kRobotTurnRadps) can turn, so it
+  // leaves the image; it stands kWait* while the robot turns round, then walks on kOn* (room:
+  // kRoomOn*) the way it came. A draw whose target would not leave the image for at least
+  // kMinOutOfViewS (a robot standing at the follow distance behind the turn, turning at the
+  // cap) is drawn again.
   static constexpr double kAwayMinM = 3, kAwayMaxM = 5;
   static constexpr double kSideMinM = 0.9, kSideMaxM = 1.4;
   static constexpr double kSideShortestM = 0.8;  // shortened down to this where walls are nearer
-  static constexpr double kPastMinM = 3, kPastMaxM = 5;
-  static constexpr double kRoomAwayMinM = 1.5, kRoomAwayMaxM = 2.5, kRoomPastMinM = 1, kRoomPastMaxM = 2;
+  static constexpr double kPassMinMps = 1.2, kPassMaxMps = 1.5;
+  static constexpr double kBehindMinM = 0.6, kBehindMaxM = 1.2;
+  static constexpr double kWaitMinS = 4, kWaitMaxS = 6;
+  static constexpr double kOnMinM = 3, kOnMaxM = 5;
+  static constexpr double kOnShortestM = 1;  // shortened down to this where walls are nearer
+  static constexpr double kRoomAwayMinM = 1.5, kRoomAwayMaxM = 2.5, kRoomOnMinM = 1, kRoomOnMaxM = 2;
   static constexpr double kRobotTurnRadps = 0.3;
+  static constexpr double kMinOutOfViewS = 0.7;
 };
 struct MixtureRanges {  // mixture: a crossing plus each of these with this chance
   static constexpr double kSquatChance = 0.5, kTurnChance = 0.5, kLightChance = 0.5;

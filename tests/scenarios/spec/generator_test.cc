@@ -195,5 +195,43 @@ TEST(GeneratorEvents, CrosserPassesBetweenRobotAndTarget) {
   EXPECT_NEAR((crosser.position - target.position).norm(), behind, 0.25);
 }
 
+TEST(GeneratorEvents, LeavingViewTargetOutrunsTheRobotsTurnAndStopsBehindIt) {
+  // Checked on the file alone: a robot standing the follow distance behind where the target
+  // turns aside, turning towards it as fast as the scene lets it, has it outside the image's
+  // horizontal field of view at some time during its hurried walk back past; the target then
+  // stands behind that robot within the following band's reach, and walks on.
+  constexpr double kPi = 3.14159265358979323846, kDt = 0.02;
+  const double half_fov = std::atan(std::tan(30 / 180.0 * kPi) * 640 / 480);
+  const auto angle = [](const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); };
+  const auto wrap = [](double a) { return std::atan2(std::sin(a), std::cos(a)); };
+  for (const std::string world : {"hall", "hallway", "room"})
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      SCOPED_TRACE(fmt::format("{} seed {}", world, seed));
+      const ScenarioSpec spec = parseScenario(generateScenario("leaving_view", world, seed), "l.yaml");
+      const PersonConfig& target = spec.scene.people.at(0);
+      std::vector<WalkTo> walks;
+      for (const auto& step : target.path)
+        if (const auto* w = std::get_if<WalkTo>(&step)) walks.push_back(*w);
+      ASSERT_GE(walks.size(), 4u);
+      const double fd = spec.controller.follow_distance_m;
+      const double turn_radps = spec.controller.max_omega_radps;
+      EXPECT_LE(turn_radps, 0.3 + 1e-9);
+      const Eigen::Vector2d heading = (walks[0].to - target.start).normalized();
+      const Eigen::Vector2d robot_at = walks[0].to - fd * heading;
+      const Eigen::Vector2d p2 = walks[1].to, p3 = walks[2].to;
+      double yaw = angle(p2 - robot_at), worst = 0;
+      const double pass_s = (p3 - p2).norm() / walks[2].speed_mps;
+      for (double t = 0; t <= pass_s; t += kDt) {
+        const double bearing = angle(p2 + (p3 - p2) * (t / pass_s) - robot_at);
+        yaw += std::clamp(wrap(bearing - yaw), -turn_radps * kDt, turn_radps * kDt);
+        worst = std::max(worst, std::abs(wrap(bearing - yaw)));
+      }
+      EXPECT_GT(worst, half_fov) << "the target never leaves the image";
+      EXPECT_LT((p3 - robot_at).dot(heading), 0) << "the target stops in front of the robot";
+      EXPECT_LT((p3 - robot_at).norm(), fd + 0.5) << "the target stops out of the following band's reach";
+      EXPECT_GT(walks[2].speed_mps, walks[1].speed_mps) << "the walk back past is not hurried";
+    }
+}
+
 }  // namespace
 }  // namespace followsim
