@@ -387,6 +387,14 @@ struct StereoPersonTracker::Impl {
       const bool close_up = z_pred <= p.close_up_range_m && r.closer == 0 && inside;
       if (lost || !(fresh || close_up) || r.closer > occluders) return;
       stale_bearing_only = !fresh;
+      // A person that close fills the box: patches that match far behind it are what it would
+      // hide (the target itself, farther off than a look-alike dragged the prediction, or a
+      // background in its colours).
+      if (stale_bearing_only) {
+        const auto behind = range.patches(frame, depthRegion(c.box), fB() / p.search_max_range_m,
+                                          fB() / (z_pred + p.close_up_background_m));
+        if (static_cast<int>(behind.size()) >= p.min_range_patches) return;
+      }
       bearing_only = true;
       c.bearing_only = true;
       z = z_pred;

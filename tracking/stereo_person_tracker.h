@@ -94,6 +94,9 @@ struct StereoPersonTrackerParams {
   double bearing_only_after_s = 0.15;  // a candidate without a range counts only this soon after a fix,
   double close_up_range_m = 1.5;   // ... or, predicted this near, while it looks like the target
                                    // as a re-acquisition must and nothing nearer is in it
+  double close_up_background_m = 1.0;  // ... and fewer than min_range_patches of its patches match
+                                   // this much farther than the prediction (what lies behind
+                                   // shows through: no person stands that close)
   double min_depth_ratio = 0.15;   // a candidate needs this share of patches at the gated depth
   double reacquire_depth_ratio = 0.5;  // ... and one that re-acquires a lost target, at its range
                                    // (a sliver beside an occluder mixes ranges: no fix to restart from)

@@ -242,6 +242,25 @@ TEST_F(StereoPersonTrackerTest, RestartsAtOnceOnATargetFoundMuchNearerThanItsPre
   EXPECT_NEAR(e.p_CT.z(), 3.0, 0.3);
 }
 
+// The target, close up in a smooth shirt, stands 0.7 m further off than the track has it (in
+// the generated crossing_same scenes a look-alike passing in front had dragged the prediction to
+// 1 m of a target 2 m away). The box at the predicted range holds no range (bearing only) but
+// looks like the target, so it could hold the track there for as long as it stays close; yet
+// its patches match what lies far behind that range, which a person that near would hide: the
+// track takes the target where it stands instead.
+TEST_F(StereoPersonTrackerTest, DoesNotHoldATargetAtACloseRangeWhereItsBoxShowsWhatLiesBehind) {
+  SyntheticPerson p;
+  p.z_m = 1.1;
+  p.plain_shirt = true;
+  start(p);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(step({p}).seen) << "frame " << i;
+  p.z_m = 1.8;
+  TargetEstimate e;
+  for (int i = 0; i < 15; ++i) e = step({p});
+  ASSERT_TRUE(e.seen);
+  EXPECT_NEAR(e.p_CT.z(), 1.8, 0.2) << "held 1 s at the close range it was predicted at";
+}
+
 // A target in a tracksuit, white stripes down shirt and trousers, comes back standing on a
 // white floor. The floor below its feet matches the trousers' histogram far less than the
 // trousers do, so it is not the rest of a nearer person. (Scored by the search's likelihood,
