@@ -819,7 +819,6 @@ bool drawSideBySide(Context& ctx, Scene& scene) {
   return true;
 }
 
-// The target walks away, steps aside and walks back past the robot, out of its view.
 // Seconds the target is out of the image of a robot standing at robot_at, first facing the
 // target's first point and then turning towards it at most turn_radps (the horizontal field of
 // view of kFovyDeg at kImageWidthPx x kImageHeightPx, widened by the body's radius).
@@ -838,6 +837,8 @@ double outOfViewS(const PersonConfig& target, double from_s, double to_s, const 
   return out_s;
 }
 
+// The target walks away, steps aside, hurries back past the robot, out of its view, and stands
+// behind it until the robot has turned round.
 bool drawLeaveView(Context& ctx, Scene& scene) {
   using L = LeaveViewRanges;
   SeededDraws& d = ctx.draws;
