@@ -21,6 +21,7 @@
 #include "sim/person_script.h"
 #include "sim/scene_config.h"
 #include "sim/static_geometry.h"
+#include "tracking/camera_model.h"
 
 namespace followsim {
 
@@ -821,10 +822,11 @@ bool drawSideBySide(Context& ctx, Scene& scene) {
 
 // Seconds the target is out of the image of a robot standing at robot_at, first facing the
 // target's first point and then turning towards it at most turn_radps (the horizontal field of
-// view of kFovyDeg at kImageWidthPx x kImageHeightPx, widened by the body's radius).
+// view of the camera the file writes, widened by the body's radius).
 double outOfViewS(const PersonConfig& target, double from_s, double to_s, const Vec2& robot_at, double turn_radps) {
   const PersonScript script(target);
-  const double half_fov = std::atan(std::tan(kFovyDeg / 2 / kDegPerRad) * kImageWidthPx / kImageHeightPx);
+  const CameraIntrinsics k = CameraIntrinsics::fromFovy(kImageWidthPx, kImageHeightPx, kFovyDeg);
+  const double half_fov = std::atan2(0.5 * k.width, k.fx);
   const Vec2 first = script.at(from_s).position - robot_at;
   double yaw = angleOf(first), out_s = 0;
   for (double t = from_s; t <= to_s; t += kTimelineStepS) {
@@ -868,19 +870,17 @@ bool drawLeaveView(Context& ctx, Scene& scene) {
   const Vec2 p3 = p2 - back * heading;
   while (on >= L::kOnShortestM && !ctx.clear(p3, p3 - on * heading, r)) on *= kShortenFactor;
   if (on < L::kOnShortestM) return false;
-  Route route = scene.route;
-  route.push(p1);
-  route.push(p2);
-  route.push(p3, pass_mps);
-  route.after.back() = {Wait{wait_s}};
-  route.push(p3 - on * heading);
   Scene trial = scene;
-  trial.route = route;
+  trial.route.push(p1);
+  trial.route.push(p2);
+  trial.route.push(p3, pass_mps);
+  trial.route.after.back() = {Wait{wait_s}};
+  trial.route.push(p3 - on * heading);
   // From the step aside (p2) to the end of the stand behind the robot.
   const double out_s = outOfViewS(trial.targetConfig(), arrivalS(trial, 1), arrivalS(trial, 2) + wait_s, robot_at,
                                   L::kRobotTurnRadps);
   if (out_s < L::kMinOutOfViewS) return false;
-  scene.route = route;
+  scene.route = trial.route;
   scene.route.keep_legs = 4;
   scene.max_omega_radps = L::kRobotTurnRadps;
   scene.search_turn_rate_radps = L::kRobotTurnRadps;
