@@ -1,6 +1,7 @@
 add_library(followsim_control STATIC
   controller.cc
   follower.cc
+  target_search.cc
   path_follower.cc
   scan_people.cc
   target_velocity.cc

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,13 +12,8 @@ namespace followsim {
 
 namespace {
 
-constexpr double kStandingSpeed_mps = 0.2;   // slower targets count as standing still
 constexpr double kArriveTolerance_m = 0.05;   // last-seen point reached within this
-constexpr double kPredictHorizon_s = 3.0;      // a lost target is looked for along its path this long
 constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
-constexpr double kHeadingTolerance_rad = 0.1;
-constexpr double kStandingSweep_rad = 0.6;    // a target lost standing: sweep this far either side
-constexpr double kGoingRound_radps = 0.1;     // a target whose bearing turns faster goes round the robot
 
 using planar::num;
 using planar::rotation;
@@ -76,7 +70,9 @@ std::string_view toString(FollowerMode m) {
   return "unknown";
 }
 
-Follower::Follower(const FollowerParams& params) : params_(params) {
+Follower::Follower(const FollowerParams& params)
+    : params_(params),
+      search_(params.searchParams()) {
   const auto problems = params_.validate();
   if (!problems.empty()) {
     std::string msg = "invalid follower parameters:";
@@ -97,18 +93,23 @@ VelocityCommand Follower::doStep(const TargetInRobot& target, const Odometry& od
   VelocityCommand wanted;
   if (usable) {
     mode_ = FollowerMode::kFollowing;
-    remember(p_OR + rotation(yaw) * target.p_RT, p_OR);
+    const Eigen::Vector2d p_OT = p_OR + rotation(yaw) * target.p_RT;
+    velocity_.add(t_s_, p_OT);
+    search_.see(t_s_, p_OT, p_OR);
     wanted = follow(target.p_RT, yaw);
-  } else if (!has_last_seen_) {
+  } else if (!search_.hasLastSeen()) {
     mode_ = FollowerMode::kStopped;
   } else {
-    if (mode_ == FollowerMode::kFollowing) startSearch();
+    if (mode_ == FollowerMode::kFollowing) {
+      mode_ = FollowerMode::kGoingToLastSeen;
+      search_.start(t_s_, velocity_);
+    }
     // The tolerance absorbs rounding in t_s_, a sum of dt_s: a timeout of whole steps ends
     // on its step.
-    if (mode_ != FollowerMode::kStopped && t_s_ - lost_at_s_ >= params_.lost_timeout_s - 1e-9)
+    if (mode_ != FollowerMode::kStopped && t_s_ - search_.lostAt() >= params_.lost_timeout_s - 1e-9)
       mode_ = FollowerMode::kStopped;
     if (mode_ == FollowerMode::kGoingToLastSeen) wanted = goToLastSeen(p_OR, yaw);
-    if (mode_ == FollowerMode::kTurningToHeading) wanted = turnToHeading(p_OR, yaw);
+    if (mode_ == FollowerMode::kTurningToHeading) wanted = search_.turn(t_s_, p_OR, yaw, velocity_);
   }
 
   VelocityCommand cmd = limit(wanted, dt_s);
@@ -154,55 +155,15 @@ VelocityCommand Follower::follow(const Eigen::Vector2d& p_RT, double yaw_rad) co
   return c;
 }
 
-void Follower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR) {
-  has_last_seen_ = true;
-  last_seen_p_OT_ = p_OT;
-  const Eigen::Vector2d r = p_OT - p_OR;
-  last_bearing_O_rad_ = std::atan2(r.y(), r.x());
-  last_seen_distance_m_ = r.norm();
-
-  velocity_.add(t_s_, p_OT);
-  unwrapped_bearing_rad_ += wrapAngle(last_bearing_O_rad_ - unwrapped_bearing_rad_);
-  bearing_fit_.add(t_s_, {unwrapped_bearing_rad_, 0});
-}
-
-void Follower::startSearch() {
-  mode_ = FollowerMode::kGoingToLastSeen;
-  lost_at_s_ = t_s_;
-  searching_ = false;
-  search_sign_ = 1;
-  lost_standing_ = !velocity_.valid() || velocity_.velocity().norm() < kStandingSpeed_mps;
-  // Where the target was walking to; a target standing still is looked for where it stood.
-  heading_goal_rad_ = lost_standing_ ? last_bearing_O_rad_
-                                     : std::atan2(velocity_.velocity().y(), velocity_.velocity().x());
-  // A target lost inside follow distance while standing or coming closer is still about where
-  // it was, unseen: no nearer its last-seen point than the robot then was (driving in would run
-  // into it). One walking away or across is looked for where it went.
-  const Eigen::Vector2d v = velocity_.valid() ? velocity_.velocity() : Eigen::Vector2d::Zero();
-  const double away = v.dot(Eigen::Vector2d(std::cos(last_bearing_O_rad_), std::sin(last_bearing_O_rad_)));
-  const bool still_there = last_seen_distance_m_ < params_.follow_distance_m &&
-                           (v.norm() < kStandingSpeed_mps || away <= -kStandingSpeed_mps);
-  search_stop_m_ = still_there ? std::max(params_.last_seen_stop_m, last_seen_distance_m_)
-                               : params_.last_seen_stop_m;
-  // Which way round the robot the target was going, from the slope of its bearing alone: close
-  // up, where it is lost walking past, its range (and so its velocity) is least sure, its
-  // bearing is not.
-  around_sign_ = 0;
-  if (!lost_standing_ && bearing_fit_.valid()) {
-    const double rate_radps = bearing_fit_.velocity().x();
-    if (std::abs(rate_radps) >= kGoingRound_radps) around_sign_ = rate_radps > 0 ? 1 : -1;
-  }
-}
-
 VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad) {
-  const Eigen::Vector2d r_R = rotation(-yaw_rad) * (last_seen_p_OT_ - p_OR);
+  const Eigen::Vector2d r_R = rotation(-yaw_rad) * (search_.lastSeen() - p_OR);
   const double dist = r_R.norm();
-  if (dist <= search_stop_m_ + kArriveTolerance_m) {
+  if (dist <= search_.stopShortM() + kArriveTolerance_m) {
     mode_ = FollowerMode::kTurningToHeading;
     return {};
   }
   const double bearing = std::atan2(r_R.y(), r_R.x());
-  const double left = dist - search_stop_m_;
+  const double left = dist - search_.stopShortM();
   VelocityCommand c;
   c.v_mps = std::min({params_.max_speed_mps, params_.distance_gain * left,
                       std::sqrt(2 * params_.max_accel_mps2 * left)});
@@ -210,36 +171,6 @@ VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_r
   c.v_mps *= std::max(0.0, std::cos(bearing));
   c.omega_radps = params_.heading_gain * bearing;
   return c;
-}
-
-VelocityCommand Follower::turnToHeading(const Eigen::Vector2d& p_OR, double yaw_rad) {
-  if (!searching_) {
-    // Look where the target would be now, had it walked on as it was walking: a person hidden
-    // while crossing the view comes out ahead of where it went in.
-    const double lost_for_s = std::min(t_s_ - lost_at_s_, kPredictHorizon_s);
-    if (velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps) {
-      const Eigen::Vector2d r = last_seen_p_OT_ + velocity_.velocity() * lost_for_s - p_OR;
-      heading_goal_rad_ = r.norm() > 0.1 ? std::atan2(r.y(), r.x()) : std::atan2(velocity_.velocity().y(), velocity_.velocity().x());
-    }
-    double e = wrapAngle(heading_goal_rad_ - yaw_rad);
-    // The turn goes the way the target was going round the robot, even where the other way is
-    // shorter: a prediction from a range error lands on the wrong side, and one passing behind
-    // the robot would flip the shorter way.
-    if (around_sign_ * e < -kHeadingTolerance_rad) e += around_sign_ * 2 * std::numbers::pi;
-    if (std::abs(e) > kHeadingTolerance_rad || lost_for_s < kPredictHorizon_s) {
-      search_sign_ = e > 0 ? 1 : -1;
-      return {0, params_.heading_gain * e};
-    }
-    searching_ = true;
-    if (around_sign_ != 0) search_sign_ = around_sign_;
-  }
-  // A target lost while standing is most likely still there, behind whoever hid it: sweep to
-  // and fro about its last bearing. One lost walking: keep sweeping, slowly, until the timeout,
-  // the way it was going round the robot (walking straight away or towards it: the way the
-  // robot was turning).
-  if (lost_standing_ && search_sign_ * wrapAngle(yaw_rad - heading_goal_rad_) >= kStandingSweep_rad)
-    search_sign_ = -search_sign_;
-  return {0, search_sign_ * params_.search_turn_rate_radps};
 }
 
 VelocityCommand Follower::limit(const VelocityCommand& wanted, double dt_s) const {

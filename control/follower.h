@@ -9,15 +9,9 @@
 // follow_distance_m (never nearer than slow_distance_m) were the target to stop dead, and scaled by max(0, cos bearing) so it turns before driving;
 // omega = heading_gain * bearing + (target speed across the line of sight) / d. The target's
 // velocity is a line fit over the last 1 s of seen positions in the odometry frame.
-// Target not seen (or only predicted by the tracker): drive to the last-seen point, stopping
-// last_seen_stop_m short of it (or, for a target lost inside follow_distance_m while standing
-// or coming closer, as far short as it then was: it may still stand there, unseen); turn in
-// place towards where the target would be had it walked on as it was walking (for up to 3 s
-// after the loss; a target slower than 0.2 m/s is looked for along its last bearing), the way
-// round that the target's bearing was turning in its last second seen (faster than 0.1 rad/s),
-// even where the other way is shorter; then sweep the same way at search_turn_rate_radps (a
-// target lost standing: to and fro, 0.6 rad either side of its last bearing, for it most
-// likely stands hidden where it stood); stop lost_timeout_s after the loss. Never seen: stopped.
+// Target not seen (or only predicted by the tracker): drive straight to the last-seen point,
+// stopping short of it, and look for the target there as control/target_search.h says; stop
+// lost_timeout_s after the loss. Never seen: stopped.
 // Every command is rate-limited against the previous one and clamped to the limits.
 
 #include <Eigen/Core>
@@ -26,6 +20,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/target_search.h"
 #include "control/target_velocity.h"
 #include "control/types.h"
 #include "tracking/types.h"
@@ -57,6 +52,11 @@ struct FollowerParams {
 
   // Every problem at once, one line each; empty when valid.
   std::vector<std::string> validate() const;
+  // What the lost-target search (control/target_search.h) reads of these.
+  TargetSearchParams searchParams() const {
+    return {.follow_distance_m = follow_distance_m, .last_seen_stop_m = last_seen_stop_m,
+            .heading_gain = heading_gain, .search_turn_rate_radps = search_turn_rate_radps};
+  }
 };
 
 enum class FollowerMode { kFollowing, kGoingToLastSeen, kTurningToHeading, kStopped };
@@ -80,9 +80,6 @@ class Follower : public Controller {
   VelocityCommand follow(const Eigen::Vector2d& p_RT, double yaw_rad) const;
   double forwardCap(double d_m) const;
   VelocityCommand goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad);
-  VelocityCommand turnToHeading(const Eigen::Vector2d& p_OR, double yaw_rad);
-  void remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR);
-  void startSearch();
   VelocityCommand limit(const VelocityCommand& wanted, double dt_s) const;
 
   FollowerParams params_;
@@ -90,22 +87,7 @@ class Follower : public Controller {
   double t_s_ = 0;                      // follower time, sum of dt_s
   VelocityCommand last_cmd_;            // for the acceleration limits
   TargetVelocityFit velocity_;          // of the last-seen positions, odometry frame
-  bool has_last_seen_ = false;
-  Eigen::Vector2d last_seen_p_OT_{0, 0};
-  double last_bearing_O_rad_ = 0;       // direction robot -> target when last seen, odom frame
-  double last_seen_distance_m_ = 0;     // robot -> target when last seen
-  double search_stop_m_ = 0;            // how far short of the last-seen point this search stops
-  double lost_at_s_ = 0;                // follower time of the loss
-  double heading_goal_rad_ = 0;         // yaw to turn to after reaching the last-seen point:
-                                        // towards the target's predicted position
-  bool searching_ = false;              // heading reached: sweeping at search_turn_rate_radps
-  double search_sign_ = 1;              // +1 sweeps left, -1 right
-  bool lost_standing_ = false;          // lost while standing still: sweeps about its last bearing
-  double unwrapped_bearing_rad_ = 0;    // last_bearing_O_rad_ without its jumps at +-pi
-  TargetVelocityFit bearing_fit_;       // of unwrapped_bearing_rad_ (as x): its rate, the same
-                                        // least-squares line over the same window
-  double around_sign_ = 0;              // lost walking round the robot: +1 to its left, -1 right;
-                                        // else 0
+  TargetSearch search_;                 // the last sighting, and the search once lost
 };
 
 }  // namespace followsim

@@ -16,9 +16,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxCrumbs = 4000;    // 800 m of path at the default spacing
-constexpr double kStandingSpeed_mps = 0.2;
 constexpr double kArriveTolerance_m = 0.05;
-constexpr double kHeadingTolerance_rad = 0.1;
 constexpr double kCreepSpeed_mps = 0.15;
 constexpr double kArcStep_s = 0.05;         // footprint poses along a candidate arc
 constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as it walked this long
@@ -108,7 +106,8 @@ std::vector<std::string> PathFollowerParams::validate() const {
   return problems;
 }
 
-PathFollower::PathFollower(const PathFollowerParams& params) : params_(params) {
+PathFollower::PathFollower(const PathFollowerParams& params)
+    : params_(params), search_(params.follower.searchParams()) {
   const auto problems = params_.validate();
   if (!problems.empty()) {
     std::string msg = "invalid path follower parameters:";
@@ -135,9 +134,8 @@ VelocityCommand PathFollower::doStep(const TargetInRobot& target, const Odometry
   return doStepWithScan(target, odom, PlanarScan{}, dt_s);
 }
 
-void PathFollower::remember(const Eigen::Vector2d& p_OT) {
-  has_last_seen_ = true;
-  last_seen_p_OT_ = p_OT;
+void PathFollower::remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR) {
+  search_.see(t_s_, p_OT, p_OR);
   last_seen_s_ = t_s_;
   if (crumbs_.empty() || (p_OT - crumbs_.back()).norm() >= params_.crumb_spacing_m) crumbs_.push_back(p_OT);
   if (crumbs_.size() > kMaxCrumbs) crumbs_.pop_front();
@@ -219,7 +217,7 @@ VelocityCommand PathFollower::wanted(const std::vector<Eigen::Vector2d>& path_O,
     const double heading = to_target + drive * wrapAngle(bearing - to_target);
     c.omega_radps = f.heading_gain * heading + sideways;
   } else {
-    const double left = pathLength(path_O) - f.last_seen_stop_m;
+    const double left = pathLength(path_O) - search_.stopShortM();
     c.v_mps = std::min({f.max_speed_mps, f.distance_gain * left, std::sqrt(2 * f.max_accel_mps2 * std::max(0.0, left))});
     c.v_mps = std::max(c.v_mps, std::min(kCreepSpeed_mps, f.max_speed_mps));
     c.omega_radps = f.heading_gain * bearing;
@@ -429,15 +427,15 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
   const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
   const bool usable = target.has_position && (target.seen || target.state == TrackState::kTracking) &&
                       target.p_RT.allFinite();
-  if (usable) remember(p_OR + rotation(odom.yaw_rad) * target.p_RT);
+  if (usable) remember(p_OR + rotation(odom.yaw_rad) * target.p_RT, p_OR);
   prune(p_OR);
   // The target's own legs are in the scan: masked where it is, or, lost, where it would be by now
   // (the mask growing with the time it has been unseen).
   if (usable) {
     readScan(scan, odom, &target.p_RT, params_.target_mask_m);
-  } else if (has_last_seen_) {
+  } else if (search_.hasLastSeen()) {
     const double unseen_s = std::min(t_s_ - last_seen_s_, kPredictHorizon_s);
-    const Eigen::Vector2d predicted_O = last_seen_p_OT_ + (velocity_.valid() ? Eigen::Vector2d(velocity_.velocity() * unseen_s) : Eigen::Vector2d::Zero());
+    const Eigen::Vector2d predicted_O = search_.lastSeen() + (velocity_.valid() ? Eigen::Vector2d(velocity_.velocity() * unseen_s) : Eigen::Vector2d::Zero());
     const Eigen::Vector2d predicted_R = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
     readScan(scan, odom, &predicted_R, params_.target_mask_m + kLostMaskGrowth_mps * unseen_s);
   } else {
@@ -449,15 +447,15 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
   Eigen::Vector2d coast_p_RT{0, 0};
   if (usable) {
     behaviour_ = Mode::kFollowing;
-    path_O = path(odom, last_seen_p_OT_);
+    path_O = path(odom, search_.lastSeen());
     preferred = wanted(path_O, odom, true, target.p_RT, target.seen);
-  } else if (!has_last_seen_) {
+  } else if (!search_.hasLastSeen()) {
     behaviour_ = Mode::kStopped;
   } else if ((behaviour_ == Mode::kFollowing || behaviour_ == Mode::kCoasting) && velocity_.valid() &&
              t_s_ - last_seen_s_ < params_.coast_s - 1e-9) {
     // Unseen a moment (someone walked between): on after where it would be by now.
     behaviour_ = Mode::kCoasting;
-    const Eigen::Vector2d predicted_O = last_seen_p_OT_ + velocity_.velocity() * (t_s_ - last_seen_s_);
+    const Eigen::Vector2d predicted_O = search_.lastSeen() + velocity_.velocity() * (t_s_ - last_seen_s_);
     coast_p_RT = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
     path_O = path(odom, predicted_O);
     preferred = wanted(path_O, odom, true, coast_p_RT, true);
@@ -465,23 +463,17 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     // Lost (following, coasting, yielding or blocked until now): go where it was last seen.
     if (behaviour_ == Mode::kFollowing || behaviour_ == Mode::kCoasting) {
       behaviour_ = Mode::kGoingToLastSeen;
-      lost_at_s_ = last_seen_s_ + dt_s;  // the first step it was not seen
-      const Eigen::Vector2d r = last_seen_p_OT_ - p_OR;
-      heading_goal_rad_ = velocity_.valid() && velocity_.velocity().norm() >= kStandingSpeed_mps ? std::atan2(velocity_.velocity().y(), velocity_.velocity().x())
-                                                                            : std::atan2(r.y(), r.x());
+      search_.start(last_seen_s_ + dt_s, velocity_);  // from the first step it was not seen
     }
-    if (behaviour_ != Mode::kStopped && t_s_ - lost_at_s_ >= f.lost_timeout_s - 1e-9) behaviour_ = Mode::kStopped;
+    if (behaviour_ != Mode::kStopped && t_s_ - search_.lostAt() >= f.lost_timeout_s - 1e-9) behaviour_ = Mode::kStopped;
     if (behaviour_ == Mode::kGoingToLastSeen) {
-      path_O = path(odom, last_seen_p_OT_);
-      if (pathLength(path_O) <= f.last_seen_stop_m + kArriveTolerance_m)
+      path_O = path(odom, search_.lastSeen());
+      if (pathLength(path_O) <= search_.stopShortM() + kArriveTolerance_m)
         behaviour_ = Mode::kTurningToHeading;
       else
         preferred = wanted(path_O, odom, false, Eigen::Vector2d::Zero(), false);
     }
-    if (behaviour_ == Mode::kTurningToHeading) {
-      const double e = wrapAngle(heading_goal_rad_ - odom.yaw_rad);
-      preferred = {0, std::abs(e) > kHeadingTolerance_rad ? f.heading_gain * e : 0.0};
-    }
+    if (behaviour_ == Mode::kTurningToHeading) preferred = search_.turn(t_s_, p_OR, odom.yaw_rad, velocity_);
   }
 
   mode_ = behaviour_;  // yielding or blocked below say so for this step only

@@ -51,8 +51,9 @@
 //   arc touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
 // - Target unseen a moment (less than coast_s; a passer-by hides it): followed as if seen where
 //   it would be by now, walking on at its fitted velocity (no crumbs are laid for that).
-// - Target lost: it drives along the path to last_seen_stop_m short of where the target was last
-//   seen, turns towards where it was walking, and stops after lost_timeout_s. Never seen: stopped.
+// - Target lost: it drives along the path to where the target was last seen, stopping short of
+//   it, looks for it there as the Follower does (control/target_search.h), and stops after
+//   lost_timeout_s. Never seen: stopped.
 // Without a scan (an empty one) it is a path follower with no obstacle avoidance.
 
 #include <Eigen/Core>
@@ -62,6 +63,7 @@
 
 #include "control/controller.h"
 #include "control/scan_people.h"
+#include "control/target_search.h"
 #include "control/target_velocity.h"
 #include "control/follower.h"
 
@@ -122,7 +124,7 @@ class PathFollower : public Controller {
                                  double dt_s) override;
 
  private:
-  void remember(const Eigen::Vector2d& p_OT);
+  void remember(const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR);
   void prune(const Eigen::Vector2d& p_OR);
   // The path from the robot, odometry frame: the robot, the crumbs, the goal. With a scan, pulled
   // straight: from the robot, and from each corner on, straight to the last of them that the scan
@@ -162,11 +164,8 @@ class PathFollower : public Controller {
   VelocityCommand last_cmd_;
   std::deque<Eigen::Vector2d> crumbs_;
   TargetVelocityFit velocity_;  // of the seen positions, odometry frame
-  bool has_last_seen_ = false;
-  Eigen::Vector2d last_seen_p_OT_{0, 0};
+  TargetSearch search_;         // the last sighting, and the search once lost
   double last_seen_s_ = 0;
-  double lost_at_s_ = 0;
-  double heading_goal_rad_ = 0;
   // This step's scan returns, robot frame, and whether each is a person's.
   std::vector<Eigen::Vector2d> points_R_;
   std::vector<char> person_;

@@ -482,6 +482,31 @@ TEST(PathFollower, FacesASeenTargetCrossingBehindAPillarInsteadOfTheWayRound) {
   EXPECT_GT(nearest_pillar_m, 1.3) << "the robot drove up to the pillar";
 }
 
+// The Follower's search (control/target_search.h): a target lost standing is most likely hidden
+// where it stood, so the robot sweeps either side of its last bearing until the timeout. (It
+// used to turn to that bearing once and stand: in the generated occlusion_pillar_hall_9, train,
+// the target came out from behind the pillar 1 rad to the right and was never seen again.)
+TEST(PathFollower, LooksForATargetLostStandingToAndFroAboutItsLastBearing) {
+  PathFollowerParams p;
+  PathFollower follower{p};
+  Robot robot;
+  const Eigen::Vector2d target(4, 2);
+  for (int k = 0; k < 10 * 15; ++k) robot.apply(follower.step(seen(target, robot), robot.odom(), PlanarScan{}, kDt));
+  const double last_bearing = std::atan2(target.y() - robot.y, target.x() - robot.x);
+  double lowest = 0, highest = 0;
+  for (int k = 0; k * kDt < p.follower.lost_timeout_s; ++k) {
+    robot.apply(follower.step(TargetInRobot{}, robot.odom(), PlanarScan{}, kDt));
+    const double off = std::remainder(robot.yaw - last_bearing, 2 * std::numbers::pi);
+    lowest = std::min(lowest, off);
+    highest = std::max(highest, off);
+  }
+  // 0.6 rad either side, and what the turn-rate change limit adds at each reversal.
+  EXPECT_LT(highest, 0.7);
+  EXPECT_GT(lowest, -0.7);
+  EXPECT_GT(highest, 0.5) << "never looked to the left of where it stood";
+  EXPECT_LT(lowest, -0.5) << "never looked to the right of where it stood";
+}
+
 TEST(PathFollower, PrunesCrumbsItHasPassed) {
   const Walk walk{{{2, 0}, {10, 0}}, 1.0, 0.5};
   PathFollower follower{PathFollowerParams{}};
