@@ -72,7 +72,7 @@ std::string_view toString(FollowerMode m) {
 
 Follower::Follower(const FollowerParams& params)
     : params_(params),
-      search_(params.searchParams()) {
+      search_(params) {
   const auto problems = params_.validate();
   if (!problems.empty()) {
     std::string msg = "invalid follower parameters:";

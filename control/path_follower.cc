@@ -107,7 +107,7 @@ std::vector<std::string> PathFollowerParams::validate() const {
 }
 
 PathFollower::PathFollower(const PathFollowerParams& params)
-    : params_(params), search_(params.follower.searchParams()) {
+    : params_(params), search_(params.follower) {
   const auto problems = params_.validate();
   if (!problems.empty()) {
     std::string msg = "invalid path follower parameters:";

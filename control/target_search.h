@@ -13,22 +13,16 @@
 
 #include <Eigen/Core>
 
+#include "control/follower_params.h"
 #include "control/target_velocity.h"
 #include "control/types.h"
 
 namespace followsim {
 
-// The follower's own figures (control/follower.h's FollowerParams, same names and meaning).
-struct TargetSearchParams {
-  double follow_distance_m = 1.5;
-  double last_seen_stop_m = 0.75;
-  double heading_gain = 2.5;
-  double search_turn_rate_radps = 0.6;
-};
-
 class TargetSearch {
  public:
-  explicit TargetSearch(const TargetSearchParams& params) : params_(params) {}
+  // Reads follow_distance_m, last_seen_stop_m, heading_gain and search_turn_rate_radps.
+  explicit TargetSearch(const FollowerParams& params) : params_(params) {}
 
   // The target seen at p_OT from the robot at p_OR (odometry frame) at time t_s.
   void see(double t_s, const Eigen::Vector2d& p_OT, const Eigen::Vector2d& p_OR);
@@ -45,7 +39,7 @@ class TargetSearch {
                        const TargetVelocityFit& velocity);
 
  private:
-  TargetSearchParams params_;
+  FollowerParams params_;
   bool has_last_seen_ = false;
   Eigen::Vector2d last_seen_p_OT_{0, 0};
   double last_bearing_O_rad_ = 0;       // direction robot -> target when last seen, odom frame
