@@ -2,6 +2,7 @@ add_library(followsim_control STATIC
   controller.cc
   follower.cc
   target_search.cc
+  local_planner.cc
   path_follower.cc
   scan_people.cc
   target_velocity.cc

@@ -62,39 +62,23 @@
 #include <vector>
 
 #include "control/controller.h"
-#include "control/scan_people.h"
+#include "control/local_planner.h"
 #include "control/target_search.h"
 #include "control/target_velocity.h"
 #include "control/follower.h"
 
 namespace followsim {
 
-struct PathFollowerParams {
+struct PathFollowerParams : LocalPlannerParams {  // footprint, clearance, people (control/local_planner.h)
   FollowerParams follower;          // distance law, limits, lost-target timing (control/follower.h)
-  double half_length_m = 0.29;      // footprint: models/robot.xml's bumpers are 0.57 m long,
-  double half_width_m = 0.21;       // its wheels 0.41 m across, centred on the base origin
-  double clearance_m = 0.05;        // an arc "touches" a return nearer the footprint than this
-  double stop_margin_m = 0.05;      // hard stop: braking distance plus this
-  double horizon_s = 2.0;           // each candidate command is held this long
   double crumb_spacing_m = 0.2;
   double crumb_reached_m = 0.45;
   double lookahead_m = 0.8;
-  double target_mask_m = 0.6;       // scan returns this near the target's estimate are the target
-                                    // (its pelvis: a stride puts the feet 0.4 m from it)
-  double yield_distance_m = 2.0;    // yield only to people this near (centre to base origin)
-  double yield_time_s = 2.0;        // yield to a time to collision below this
-  double person_radius_m = 0.25;    // a person's body round their legs' centre (time to collision)
-  double person_inflation_m = 0.2;  // a person's returns count this much nearer to the planner
-  double pass_right_weight = 0.3;   // score for turning right (full rate) past someone oncoming
   double coast_s = 1.0;             // a target unseen less than this: followed where it would be
   double freeze_s = 5.0;            // standing this long while the law wants to go: creep on (a
                                     // bystander's pause of a few seconds is waited out)
   double escape_s = 3.0;            // for this long
   double escape_speed_mps = 0.3;    // at most this fast
-  ScanPeopleParams people;          // clusters and tracks (control/scan_people.h)
-  double clearance_reward_m = 0.5;  // clearance beyond this earns nothing more
-  int v_samples = 5;                // speeds sampled across the dynamic window
-  int omega_samples = 11;           // yaw rates sampled across it
 
   std::vector<std::string> validate() const;
 };
@@ -139,23 +123,6 @@ class PathFollower : public Controller {
   // is in the camera's view now, or coasting (followed as if seen where it would be by now).
   VelocityCommand wanted(const std::vector<Eigen::Vector2d>& path_O, const Odometry& odom, bool following,
                          const Eigen::Vector2d& p_RT, bool seen) const;
-  // The obstacle returns in the robot frame now, and the people among them (fresh scans update
-  // the tracks). Returns within target_mask_m of target_R (when given) are the target's and left out.
-  void readScan(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R, double target_mask_m);
-  // Time (s) the robot holds (v, omega) before its footprint grown by clearance_m (and, with
-  // inflate, people's returns by person_inflation_m) touches a return; 0 when it touches now,
-  // infinity when not within horizon_s.
-  double timeToTouch(double v, double omega, double clearance_m, bool inflate = false) const;
-  // The earliest time to collision (within yield_time_s) of (v, omega) with a walking person,
-  // among the contacts the robot would cause; infinity when none.
-  double timeToConflict(double v, double omega) const;
-  double conflictReach() const;
-  // Whether (v, omega) would meet someone walking towards the robot within yield_time_s.
-  bool conflictIsOncoming(double v, double omega) const;
-  // Whether braking from (v, omega) at the limits ends before a touch at t_touch, stop_margin_m short.
-  bool canStopBefore(double v, double omega, double t_touch) const;
-  double clearanceAlong(double v, double omega) const;
-  VelocityCommand plan(const VelocityCommand& preferred, double dt_s, bool escaping);
 
   PathFollowerParams params_;
   Mode behaviour_ = Mode::kStopped;  // following, coasting, going_to_last_seen, turning_to_heading, stopped
@@ -166,16 +133,7 @@ class PathFollower : public Controller {
   TargetVelocityFit velocity_;  // of the seen positions, odometry frame
   TargetSearch search_;         // the last sighting, and the search once lost
   double last_seen_s_ = 0;
-  // This step's scan returns, robot frame, and whether each is a person's.
-  std::vector<Eigen::Vector2d> points_R_;
-  std::vector<char> person_;
-  bool scanned_ = false;  // this step had a scan
-  ScanPeople people_;
-  struct Walker {
-    Eigen::Vector2d p_R, v_R;  // robot frame now
-  };
-  std::vector<Walker> walkers_;  // the moving people, robot frame
-  double last_scan_stamp_s_ = -1;
+  LocalPlanner planner_;         // this step's scan, and the way through it
   double stalled_s_ = 0;          // standing, yielding or blocked, while the law wants to go
   double escape_until_s_ = -1;
 };
