@@ -31,7 +31,8 @@ class Controller {
 
   virtual std::string name() const = 0;
   // What the controller is doing after the last step, one word for the timeline's follower_mode
-  // column (the Follower's: following, going_to_last_seen, turning_to_heading, stopped).
+  // column (the Follower's: following, going_to_last_seen, turning_to_heading, stopped, and with a scan
+  // blocked).
   virtual std::string modeName() const = 0;
 
  protected:

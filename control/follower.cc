@@ -66,14 +66,17 @@ std::string_view toString(FollowerMode m) {
     case FollowerMode::kGoingToLastSeen: return "going_to_last_seen";
     case FollowerMode::kTurningToHeading: return "turning_to_heading";
     case FollowerMode::kStopped: return "stopped";
+    case FollowerMode::kBlocked: return "blocked";
   }
   return "unknown";
 }
 
-Follower::Follower(const FollowerParams& params)
+Follower::Follower(const FollowerParams& params, const LocalPlannerParams& planner)
     : params_(params),
-      search_(params) {
-  const auto problems = params_.validate();
+      search_(params),
+      planner_(planner, params) {
+  auto problems = params_.validate();
+  planner.validate(problems);
   if (!problems.empty()) {
     std::string msg = "invalid follower parameters:";
     for (const auto& p : problems) msg += "\n  " + p;
@@ -82,6 +85,11 @@ Follower::Follower(const FollowerParams& params)
 }
 
 VelocityCommand Follower::doStep(const TargetInRobot& target, const Odometry& odom, double dt_s) {
+  return doStepWithScan(target, odom, PlanarScan{}, dt_s);
+}
+
+VelocityCommand Follower::doStepWithScan(const TargetInRobot& target, const Odometry& odom, const PlanarScan& scan,
+                                         double dt_s) {
   t_s_ += dt_s;
   const Eigen::Vector2d p_OR(odom.x_m, odom.y_m);
   const double yaw = odom.yaw_rad;
@@ -112,7 +120,20 @@ VelocityCommand Follower::doStep(const TargetInRobot& target, const Odometry& od
     if (mode_ == FollowerMode::kTurningToHeading) wanted = search_.turn(t_s_, p_OR, yaw, velocity_);
   }
 
-  VelocityCommand cmd = limit(wanted, dt_s);
+  // A seen target's own legs are in the scan, and the distance law keeps off them: masked. Lost,
+  // what the scan sees is all obstacle: a mask where the target might be by now could hide the
+  // person who hid it.
+  planner_.read(scan, odom, usable ? &target.p_RT : nullptr, planner_.params().target_mask_m);
+  shown_ = mode_;
+  VelocityCommand cmd;
+  if (planner_.scanned()) {
+    const LocalPlanner::Plan planned = planner_.plan(wanted, last_cmd_, dt_s, {.own_when_clear = true, .yield_to_walkers = false});
+    cmd = planned.cmd;
+    if (planned.outcome == LocalPlanner::Outcome::kBlocked) shown_ = FollowerMode::kBlocked;
+    if (planner_.hardStop(cmd)) shown_ = FollowerMode::kBlocked;
+  } else {
+    cmd = limit(wanted, dt_s);
+  }
   // Near a seen target the distance cap wins over the acceleration limit: a person stepping
   // towards the robot must not be driven into.
   if (usable) cmd.v_mps = std::min(cmd.v_mps, forwardCap(target.p_RT.norm()));

@@ -13,6 +13,12 @@
 // stopping short of it, and look for the target there as control/target_search.h says; stop
 // lost_timeout_s after the loss. Never seen: stopped.
 // Every command is rate-limited against the previous one and clamped to the limits.
+// With an obstacle scan, the command is the local planner's (control/local_planner.h): of the
+// commands within those limits that can still brake short of what the scan sees, the one nearest
+// this law's (the law's own when that keeps clear); people are obstacles where the scan sees
+// them (no yielding: turning aside or slowing for a crosser took the camera off the target). So
+// the robot steers round a pillar between it and the target instead of driving into it. Without
+// a scan, the law's own command.
 
 #include <Eigen/Core>
 #include <string>
@@ -21,6 +27,7 @@
 
 #include "control/controller.h"
 #include "control/follower_params.h"
+#include "control/local_planner.h"
 #include "control/target_search.h"
 #include "control/target_velocity.h"
 #include "control/types.h"
@@ -28,22 +35,27 @@
 
 namespace followsim {
 
-enum class FollowerMode { kFollowing, kGoingToLastSeen, kTurningToHeading, kStopped };
+// blocked is a step's only (with a scan: no way that brakes short of its returns, or the hard
+// stop); mode() is never blocked.
+enum class FollowerMode { kFollowing, kGoingToLastSeen, kTurningToHeading, kStopped, kBlocked };
 std::string_view toString(FollowerMode m);
 
 // Our controller (control/controller.h: step() checks dt_s, then calls doStep()).
 class Follower : public Controller {
  public:
   // Throws std::invalid_argument listing every problem when params.validate() is not empty.
-  explicit Follower(const FollowerParams& params);
+  // planner: how it steers when the run has a scan.
+  explicit Follower(const FollowerParams& params, const LocalPlannerParams& planner = {});
 
   std::string name() const override { return "follower"; }
-  std::string modeName() const override { return std::string(toString(mode_)); }
+  std::string modeName() const override { return std::string(toString(shown_)); }
   FollowerMode mode() const { return mode_; }
   const FollowerParams& params() const { return params_; }
 
  protected:
   VelocityCommand doStep(const TargetInRobot& target, const Odometry& odom, double dt_s) override;
+  VelocityCommand doStepWithScan(const TargetInRobot& target, const Odometry& odom, const PlanarScan& scan,
+                                 double dt_s) override;
 
  private:
   VelocityCommand follow(const Eigen::Vector2d& p_RT, double yaw_rad) const;
@@ -53,10 +65,12 @@ class Follower : public Controller {
 
   FollowerParams params_;
   FollowerMode mode_ = FollowerMode::kStopped;
+  FollowerMode shown_ = FollowerMode::kStopped;  // mode_, or blocked this step
   double t_s_ = 0;                      // follower time, sum of dt_s
   VelocityCommand last_cmd_;            // for the acceleration limits
   TargetVelocityFit velocity_;          // of the last-seen positions, odometry frame
   TargetSearch search_;                 // the last sighting, and the search once lost
+  LocalPlanner planner_;                // this step's scan, and the way through it
 };
 
 }  // namespace followsim

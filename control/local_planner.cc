@@ -218,7 +218,7 @@ bool LocalPlanner::conflictIsOncoming(double v, double omega) const {
 }
 
 LocalPlanner::Plan LocalPlanner::plan(const VelocityCommand& preferred, const VelocityCommand& last_cmd, double dt_s,
-                                      bool escaping) const {
+                                      const Style& style) const {
   const FollowerParams& f = limits_;
   const double dv = f.max_accel_mps2 * dt_s, dw = f.max_alpha_radps2 * dt_s;
   const double v_lo = std::max(-f.max_reverse_mps, last_cmd.v_mps - dv), v_hi = std::min(f.max_speed_mps, last_cmd.v_mps + dv);
@@ -227,10 +227,15 @@ LocalPlanner::Plan LocalPlanner::plan(const VelocityCommand& preferred, const Ve
   // The law's own command within the window (what the plain limits would give), then the window's grid.
   const VelocityCommand own{std::clamp(preferred.v_mps, v_lo, std::max(v_lo, v_hi)),
                             std::clamp(preferred.omega_radps, w_lo, std::max(w_lo, w_hi))};
-  const bool yield = !escaping && timeToConflict(own.v_mps, own.omega_radps) < kInf;
+  const bool yield = style.yield_to_walkers && !style.escaping && timeToConflict(own.v_mps, own.omega_radps) < kInf;
   // Past someone oncoming (or out of a freeze), turning right scores.
-  const double right = escaping || conflictIsOncoming(own.v_mps, own.omega_radps) ? params_.pass_right_weight : 0.0;
+  const double right = style.escaping || (style.yield_to_walkers && conflictIsOncoming(own.v_mps, own.omega_radps))
+                           ? params_.pass_right_weight
+                           : 0.0;
   if (points_R_.empty() && !yield && right == 0) return {own};
+  if (style.own_when_clear && !yield && right == 0 &&
+      canStopBefore(own.v_mps, own.omega_radps, timeToTouch(own.v_mps, own.omega_radps, params_.clearance_m, true)))
+    return {own};
   std::vector<VelocityCommand> candidates{own};
   const double v_top = std::min(v_hi, std::max(v_lo, preferred.v_mps));  // never faster than the law
   for (int i = 0; i < params_.v_samples; ++i) {

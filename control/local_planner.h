@@ -73,6 +73,7 @@ class LocalPlanner {
                          const TargetSearch& search, const TargetVelocityFit& velocity, double unseen_s);
   // Whether this step had a scan, and its returns (robot frame) less the target's.
   bool scanned() const { return scanned_; }
+  const LocalPlannerParams& params() const { return params_; }
   const std::vector<Eigen::Vector2d>& points() const { return points_R_; }
 
   enum class Outcome { kFree, kYielded, kBlocked };
@@ -80,9 +81,19 @@ class LocalPlanner {
     VelocityCommand cmd;
     Outcome outcome = Outcome::kFree;  // yielded: held back for someone walking, not just turned
   };
-  // The command to drive this step, from the controller's own (preferred) and the last one
-  // driven; escaping: out of a freeze (no yielding, turning right scores).
-  Plan plan(const VelocityCommand& preferred, const VelocityCommand& last_cmd, double dt_s, bool escaping) const;
+  // How a controller has the planner steer.
+  struct Style {
+    bool escaping = false;        // out of a freeze: no yielding, and turning right scores
+    // The controller's own command (within the limits) whenever it keeps the grown footprint and
+    // the people's bodies clear and conflicts with nobody walking: the scan then steers it only
+    // where it must (no reward for clearance).
+    bool own_when_clear = false;
+    // Yield to people walking into the way (turning aside or slowing), and pass someone oncoming
+    // on the right; false: people are obstacles where the scan sees them, as anything else.
+    bool yield_to_walkers = true;
+  };
+  // The command to drive this step, from the controller's own (preferred) and the last one driven.
+  Plan plan(const VelocityCommand& preferred, const VelocityCommand& last_cmd, double dt_s, const Style& style) const;
   // The hard stop on cmd; returns whether it stopped it.
   bool hardStop(VelocityCommand& cmd) const;
 

@@ -237,7 +237,7 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
     preferred.v_mps = std::min(preferred.v_mps, params_.escape_speed_mps);
     preferred.omega_radps -= f.heading_gain * kEscapeAim_rad;  // past it on the right, where there is room
   }
-  const LocalPlanner::Plan planned = planner_.plan(preferred, last_cmd_, dt_s, escaping);
+  const LocalPlanner::Plan planned = planner_.plan(preferred, last_cmd_, dt_s, {.escaping = escaping});
   VelocityCommand cmd = planned.cmd;
   if (planned.outcome == LocalPlanner::Outcome::kYielded) mode_ = Mode::kYielding;
   if (planned.outcome == LocalPlanner::Outcome::kBlocked) mode_ = Mode::kBlocked;

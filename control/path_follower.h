@@ -18,37 +18,16 @@
 //   Heading: heading_gain * bearing of the carrot, the point lookahead_m along the path; seen (or
 //   coasting) and asked for under 0.3 m/s, turned that much of the way back towards the target,
 //   so that it stays in view while the robot waits.
-// - Local planner (dynamic window approach, Fox, Burgard & Thrun 1997): the (v, omega) pairs
-//   reachable within one step under the acceleration limits, each held for horizon_s, are tested
-//   against the scan with the robot's rectangular footprint grown by clearance_m; a pair is
-//   admissible when the robot could still brake to a stop before its arc first touches a return.
-//   Of those, it takes the one nearest the speed and heading law's own command, less a reward
-//   for clearance below clearance_reward_m. None admissible: stop.
-// - People: returns within target_mask_m of the target's estimate are the target (the distance
-//   law keeps off it; while the target is lost, of where it would be by now, the mask growing).
-//   The other returns go to ScanPeople (control/scan_people.h): narrow clusters tracked from scan
-//   to scan, with a velocity from the scan alone (no ground truth, whatever the tracker).
-//   - Body: a person's returns are their shins; to the planner they count person_inflation_m
-//     nearer (arms and body reach beyond the legs), so it keeps a real gap.
-//   - Yield by time to collision (Karamouzas, Skinner & Guy 2014): a candidate command conflicts
-//     with a walking person nearer than yield_distance_m when, both holding their velocities,
-//     the robot's disc (the footprint's half diagonal) would come within person_radius_m +
-//     clearance_m of theirs within yield_time_s, and the robot would be the one that caused it
-//     as the safety metrics judge a contact (its approach speed at least the person's): so one
-//     walking into a standing robot, walking away, or passing beside is no reason to stop.
-//     The planner takes the best command that conflicts with nobody (turning aside, or slowing
-//     to a stop: standing never conflicts; all conflicting: the one leaving the most time);
-//     mode `yielding` when it slowed. Someone standing is an obstacle like any other.
-//   - Pass on the right (the convention HuNavSim and SEAN's pedestrians keep, and the social
-//     force's own right bias, sim/social_force.h): when the law's command would meet someone
-//     coming towards the robot within yield_time_s, turning right earns pass_right_weight, so
-//     the two step aside the same way instead of mirroring each other.
-//   - Out of a freeze (the "freezing robot", Trautman & Krause 2010): after freeze_s at a
-//     standstill while the law wants to go on, it creeps on for escape_s at no more than
-//     escape_speed_mps, with no yielding, aiming past on the right, the footprint, the bodies and
-//     the hard stop still in force (mode `escaping`).
-// - Hard stop: whatever was chosen, forward motion is zeroed (even against max_accel) when its
-//   arc touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
+// - The local planner (control/local_planner.h: the dynamic window over the scan, people's bodies,
+//   yielding by time to collision, passing on the right, the hard stop) picks the command nearest
+//   this law's, with a reward for clearance; mode `yielding` when it slowed for someone walking,
+//   `blocked` when nothing was admissible or the hard stop held it. The target's own legs are
+//   masked (target_mask_m of its estimate; while it is lost, of where it would be by now, the
+//   mask growing).
+// - Out of a freeze (the "freezing robot", Trautman & Krause 2010): after freeze_s at a
+//   standstill while the law wants to go on, it creeps on for escape_s at no more than
+//   escape_speed_mps, with no yielding, aiming past on the right, the footprint, the bodies and
+//   the hard stop still in force (mode `escaping`).
 // - Target unseen a moment (less than coast_s; a passer-by hides it): followed as if seen where
 //   it would be by now, walking on at its fitted velocity (no crumbs are laid for that).
 // - Target lost: it drives along the path to where the target was last seen, stopping short of

@@ -52,7 +52,7 @@ if(FOLLOWSIM_BUILD_SIM)
   followsim_plugin_paths(spec_tests)
   followsim_module_tests(scenarios/loop
     QUICK "Metrics.*:SafetyMetrics.*:RenderBounds.*"
-    SCENARIO "Repository/EveryScenario.*:Scenarios.*:DoorwayFollow.*:CornerOncoming.*:CrowdPath.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*:ChallengeLabels.*"
+    SCENARIO "Repository/EveryScenario.*:Scenarios.*:DoorwayFollow.*:FollowerScan.*:CornerOncoming.*:CrowdPath.*:Passing/StereoTrackerChallenge.*:TestSeeds/TestSplitIdentity.*:ChallengeLabels.*"
     LIBS followsim::loop)
   followsim_module_tests(tools/regress QUICK "*" LIBS followsim::regress)
   followsim_module_tests(tools

@@ -110,7 +110,7 @@ std::unique_ptr<Controller> makeController(const ScenarioSpec& spec) {
     params.follower = spec.controller;
     return std::make_unique<PathFollower>(params);
   }
-  if (spec.controller_plugin.library.empty()) return std::make_unique<Follower>(spec.controller);
+  if (spec.controller_plugin.library.empty()) return std::make_unique<Follower>(spec.controller, spec.path_follower);
   ControllerContext context;
   context.follow_distance_m = spec.controller.follow_distance_m;
   context.max_speed_mps = spec.controller.max_speed_mps;

@@ -1151,8 +1151,10 @@ std::string sceneYaml(const Scene& scene, const std::string& template_name, cons
   out << fmt::format("camera: {{width: {}, height: {}, fovy_deg: {}, baseline: {}, mount_height: {}, rate_hz: {}}}\n",
                      kImageWidthPx, kImageHeightPx, num(kFovyDeg), num(scene.baseline_m), num(scene.mount_height_m),
                      num(kCameraRateHz));
-  out << fmt::format("robot: {{start: [{}, {}, {}], max_speed: {}}}\n", num(scene.robot.x()), num(scene.robot.y()),
-                     num(scene.robot.z() * kDegPerRad), num(kRobotMaxSpeedMps));
+  // A laser (its defaults: 360 beams all round at 0.27 m), so that the Follower steers round the
+  // pillars and furniture it cannot see (control/follower.h); the camera alone is the tracker's.
+  out << fmt::format("robot: {{start: [{}, {}, {}], max_speed: {}, scan: {{source: laser}}}}\n", num(scene.robot.x()),
+                     num(scene.robot.y()), num(scene.robot.z() * kDegPerRad), num(kRobotMaxSpeedMps));
   out << "tracker: {type: stereo}\n";
   out << "controller: {follow_distance: " << num(scene.follow_distance_m);
   if (scene.max_omega_radps) out << ", max_omega: " << num(*scene.max_omega_radps);

@@ -297,14 +297,20 @@ void readController(Reader& r, const YAML::Node& n, const std::string& path, Fol
                     ControllerPluginSpec& plugin, std::string& type_out, PathFollowerParams& planner,
                     bool& has_max_speed, bool& is_plugin) {
   if (!r.isMap(n, path)) return;
-  // The path follower's planner keys (control/path_follower.h); ranges are its validate()'s.
-  const std::pair<std::string_view, double PathFollowerParams::*> planner_fields[] = {
-      {"clearance", &PathFollowerParams::clearance_m},
-      {"stop_margin", &PathFollowerParams::stop_margin_m},
-      {"horizon", &PathFollowerParams::horizon_s},
-      {"lookahead", &PathFollowerParams::lookahead_m},
-      {"crumb_spacing", &PathFollowerParams::crumb_spacing_m},
-      {"yield_distance", &PathFollowerParams::yield_distance_m},
+  // The planner keys: the local planner's (control/local_planner.h, both followers') and the path
+  // follower's own (control/path_follower.h); ranges are their validate()'s.
+  struct PlannerField {
+    std::string_view name;
+    double PathFollowerParams::*member;
+    bool path_follower_only;
+  };
+  const PlannerField planner_fields[] = {
+      {"clearance", &PathFollowerParams::clearance_m, false},
+      {"stop_margin", &PathFollowerParams::stop_margin_m, false},
+      {"horizon", &PathFollowerParams::horizon_s, false},
+      {"lookahead", &PathFollowerParams::lookahead_m, true},
+      {"crumb_spacing", &PathFollowerParams::crumb_spacing_m, true},
+      {"yield_distance", &PathFollowerParams::yield_distance_m, true},  // the Follower yields to nobody
   };
   // YAML key -> FollowerParams field; ranges beyond "a number" are FollowerParams::validate()'s.
   const std::pair<std::string_view, double FollowerParams::*> fields[] = {
@@ -337,14 +343,14 @@ void readController(Reader& r, const YAML::Node& n, const std::string& path, Fol
         r.report(v, k, "unknown controller '" + *type + "' (known: follower, path_follower, plugin)");
     }
   });
-  for (const auto& field : planner_fields) {  // no structured bindings: clang 14 cannot capture them
-    const auto& name = field.first;
-    const auto member = field.second;
-    optionalKey(n, name, path, [&](auto& v, auto k) {
-      if (type_out != "path_follower")
+  for (const auto& field : planner_fields) {
+    optionalKey(n, field.name, path, [&](auto& v, auto k) {
+      if (field.path_follower_only && (is_plugin || type_out != "path_follower"))
         r.report(v, k, "a setting of the path follower (type: path_follower)");
+      else if (is_plugin)
+        r.report(v, k, "a setting of the follower's and the path follower's planner, not a plugin's");
       else if (auto x = r.number(v, k))
-        planner.*member = *x;
+        planner.*field.member = *x;
     });
   }
   if (is_plugin)
@@ -1137,6 +1143,7 @@ ScenarioSpec readScenario(Reader& r, const YAML::Node& root) {
       problems = p.validate();
     } else if (!controller_plugin) {
       problems = spec.controller.validate();
+      spec.path_follower.LocalPlannerParams::validate(problems);
     } else {
       // What a plugin is told; the rest of FollowerParams is the Follower's alone.
       if (!(spec.controller.follow_distance_m > 0))

@@ -29,8 +29,10 @@
 //                follow_distance, max_speed, max_reverse, max_accel, max_omega (rad/s),
 //                max_alpha (rad/s^2), safety_distance, slow_distance, stop_short, distance_gain,
 //                heading_gain, lost_timeout, search_turn_rate (rad/s), last_seen_stop}
-//                -> FollowerParams; with type: path_follower also clearance, stop_margin (m), horizon (s),
-//                lookahead, crumb_spacing, yield_distance (m) -> PathFollowerParams (control/path_follower.h)
+//                -> FollowerParams; also clearance, stop_margin (m), horizon (s)
+//                -> LocalPlannerParams (control/local_planner.h: how either follower steers with a
+//                scan), and with type: path_follower yield_distance, lookahead, crumb_spacing (m)
+//                -> PathFollowerParams (control/path_follower.h)
 //               | {type: plugin, library: path (required), params: {map}, follow_distance, max_speed}
 //     Plugins (tracking/tracker_plugin.h, control/controller_plugin.h): a relative library path is
 //     relative to the scenario file's folder; the library is opened and checked at load (missing,
@@ -237,8 +239,8 @@ struct ScenarioSpec {
   ControllerPluginSpec controller_plugin;
   // controller.type: "follower" (the default) or "path_follower" (a plugin: controller_plugin).
   std::string controller_type = "follower";
-  // The path follower's planner settings; its `follower` part is `controller` above (the Runner
-  // copies it in).
+  // The planner settings: the path follower's; the Follower reads their LocalPlannerParams part.
+  // Its `follower` part is `controller` above (the Runner copies it in).
   PathFollowerParams path_follower;
   Expectations expect;
   GeneratedFrom generated;

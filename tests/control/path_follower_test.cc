@@ -430,6 +430,36 @@ TEST(PathFollower, FollowsInTheOpenAsTheFollowerDoes) {
 // A tracker's estimates scatter about the target; the crumbs laid at them zigzag, and a path
 // through them is longer than the way there: in the open it is not followed, so the robot keeps
 // follow distance as the Follower does instead of closing in.
+// The Follower with a scan steers with the local planner (control/local_planner.h). In the
+// generated hallway scenes the target walks past the hallway's pillar on one side and then on
+// across in front of it: the straight line from a robot 1.5 m behind cuts the pillar's corner.
+TEST(Follower, WithAScanSteersRoundAPillarCornerItsStraightLineCuts) {
+  World2D w;  // a 0.8 m square pillar, x in [3.6, 4.4], y in [-0.4, 0.4]
+  w.walls.push_back({{3.6, -0.4}, {4.4, -0.4}});
+  w.walls.push_back({{4.4, -0.4}, {4.4, 0.4}});
+  w.walls.push_back({{4.4, 0.4}, {3.6, 0.4}});
+  w.walls.push_back({{3.6, 0.4}, {3.6, -0.4}});
+  const Walk walk{{{1.5, -0.9}, {4.6, -0.9}, {7.5, 1.2}, {10, 1.2}}, 0.9, 1.0};
+  Follower blind{FollowerParams{}};
+  EXPECT_TRUE(follow(blind, w, walk, 14, false).touched) << "the straight line does not cut the corner";
+  Follower with_scan{FollowerParams{}};
+  const Outcome out = follow(with_scan, w, walk, 14);
+  EXPECT_FALSE(out.touched);
+  EXPECT_LT(out.final_distance_m, 2.0) << "it fell behind";
+  EXPECT_GT(out.final_distance_m, 1.0);
+}
+
+// In the open the scan changes nothing: the same commands as without it.
+TEST(Follower, WithAScanInTheOpenCommandsWhatItDoesWithout) {
+  const Walk walk{{{1.5, 0}, {6, 0}, {6, 4}}, 1.0, 1.0};
+  Follower a{FollowerParams{}}, b{FollowerParams{}};
+  const Outcome with_scan = follow(a, World2D{}, walk, 12);
+  const Outcome without = follow(b, World2D{}, walk, 12, false);
+  EXPECT_NEAR(with_scan.robot.x, without.robot.x, 1e-9);
+  EXPECT_NEAR(with_scan.robot.y, without.robot.y, 1e-9);
+  EXPECT_NEAR(with_scan.robot.yaw, without.robot.yaw, 1e-9);
+}
+
 TEST(PathFollower, KeepsFollowDistanceInTheOpenWhenTheEstimatesScatter) {
   const Walk walk{{{2, 0}, {9, 3}, {16, 0}}, 1.0, 1.0};
   PathFollower ours{PathFollowerParams{}};

@@ -95,10 +95,17 @@ TEST(ScenarioSpec, ScanKeysOfTheOtherSourceAndAMissingSourceFail) {
   EXPECT_NE(msg.find("key 'robot.scan.range_min': must be below range_max (4 m), got 5"), std::string::npos) << msg;
 }
 
-TEST(ScenarioSpec, PlannerKeysNeedThePathFollowerAndItsValidate) {
-  std::string msg = problemsOf(std::string(kMinimal) + "controller: {clearance: 0.1}\n");
-  EXPECT_NE(msg.find("test.yaml:8:25: key 'controller.clearance': a setting of the path follower"), std::string::npos)
+TEST(ScenarioSpec, PlannerKeysBelongToTheirControllersAndTheirValidate) {
+  // The local planner's keys are either follower's; the path's and yielding's the path follower's.
+  EXPECT_DOUBLE_EQ(parseScenario(std::string(kMinimal) + "controller: {clearance: 0.1}\n", "t.yaml").path_follower.clearance_m,
+                   0.1);
+  std::string msg = problemsOf(std::string(kMinimal) + "controller: {lookahead: 0.9}\n");
+  EXPECT_NE(msg.find("test.yaml:8:25: key 'controller.lookahead': a setting of the path follower"), std::string::npos)
       << msg;
+  msg = problemsOf(std::string(kMinimal) + "controller: {yield_distance: 1.8}\n");
+  EXPECT_NE(msg.find("key 'controller.yield_distance': a setting of the path follower"), std::string::npos) << msg;
+  msg = problemsOf(std::string(kMinimal) + "controller: {horizon: -1}\n");
+  EXPECT_NE(msg.find("horizon_s must be positive"), std::string::npos) << msg;
   msg = problemsOf(std::string(kMinimal) + "controller: {type: path_follower, horizon: -1}\n");
   EXPECT_NE(msg.find("horizon_s must be positive"), std::string::npos) << msg;
   msg = problemsOf(std::string(kMinimal) + "controller: {type: pathfollower}\n");
