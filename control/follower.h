@@ -16,9 +16,9 @@
 // With an obstacle scan, the command is the local planner's (control/local_planner.h): of the
 // commands within those limits that can still brake short of what the scan sees, the one nearest
 // this law's (the law's own when that keeps clear); people are obstacles where the scan sees
-// them (no yielding: turning aside or slowing for a crosser took the camera off the target). So
-// the robot steers round a pillar between it and the target instead of driving into it. Without
-// a scan, the law's own command.
+// them (no yielding: on the train seeds it did no better, and turning aside for a crosser swings
+// the camera off the target). So the robot steers round a pillar between it and the target
+// instead of driving into it. Without a scan, the law's own command.
 
 #include <Eigen/Core>
 #include <string>
