@@ -15,8 +15,6 @@ constexpr double kArcStep_s = 0.05;         // footprint poses along a candidate
 constexpr double kChord_s = 1.0;            // a candidate's velocity for the time to collision:
                                             // along its chord over this long
 constexpr double kPersonMatch_m = 0.05;     // a return this near a person's extent is theirs
-constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as it walked this long
-constexpr double kLostMaskGrowth_mps = 0.3; // and grows this fast, as where it is grows uncertain
 
 using planar::num;
 using planar::rotation;
@@ -101,21 +99,6 @@ void LocalPlanner::read(const PlanarScan& scan, const Odometry& odom, const Eige
     for (std::size_t i = 0; i < points_R_.size(); ++i)
       if ((points_R_[i] - q_R).norm() <= q.radius_m + kPersonMatch_m) person_[i] = 1;
     if (q.moving && q_R.norm() <= params_.yield_distance_m) walkers_.push_back({q_R, R_RO * q.v_O});
-  }
-}
-
-void LocalPlanner::readMaskingTarget(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* seen_R,
-                                     const TargetSearch& search, const TargetVelocityFit& velocity, double unseen_s) {
-  if (seen_R) {
-    read(scan, odom, seen_R, params_.target_mask_m);
-  } else if (search.hasLastSeen()) {
-    const double walked_s = std::min(unseen_s, kPredictHorizon_s);
-    const Eigen::Vector2d predicted_O =
-        search.lastSeen() + (velocity.valid() ? Eigen::Vector2d(velocity.velocity() * walked_s) : Eigen::Vector2d::Zero());
-    const Eigen::Vector2d predicted_R = rotation(-odom.yaw_rad) * (predicted_O - Eigen::Vector2d(odom.x_m, odom.y_m));
-    read(scan, odom, &predicted_R, params_.target_mask_m + kLostMaskGrowth_mps * walked_s);
-  } else {
-    read(scan, odom, nullptr, 0);
   }
 }
 

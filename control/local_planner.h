@@ -28,8 +28,6 @@
 
 #include "control/follower_params.h"
 #include "control/scan_people.h"
-#include "control/target_search.h"
-#include "control/target_velocity.h"
 #include "control/types.h"
 #include "tracking/planar_scan.h"
 
@@ -65,12 +63,6 @@ class LocalPlanner {
   // This step's scan (empty: none) seen from odom; returns within mask_m of target_R (robot
   // frame, when given) are the target's and left out. Fresh scans update the people's tracks.
   void read(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* target_R, double mask_m);
-  // read() with the target's own legs masked: seen (seen_R given), within target_mask_m of its
-  // estimate; lost, of where it would be by now, walking on from search.lastSeen() at its fitted
-  // velocity (for up to 3 s of the unseen_s), the mask growing 0.3 m/s as where it is grows
-  // uncertain; never seen, nothing masked.
-  void readMaskingTarget(const PlanarScan& scan, const Odometry& odom, const Eigen::Vector2d* seen_R,
-                         const TargetSearch& search, const TargetVelocityFit& velocity, double unseen_s);
   // Whether this step had a scan, and its returns (robot frame) less the target's.
   bool scanned() const { return scanned_; }
   const LocalPlannerParams& params() const { return params_; }
@@ -97,12 +89,11 @@ class LocalPlanner {
   // The hard stop on cmd; returns whether it stopped it.
   bool hardStop(VelocityCommand& cmd) const;
 
+ private:
   // Time (s) the robot holds (v, omega) before its footprint grown by clearance_m (and, with
   // inflate, people's returns by person_inflation_m) touches a return; 0 when it touches now,
   // infinity when not within horizon_s.
   double timeToTouch(double v, double omega, double clearance_m, bool inflate = false) const;
-
- private:
   // The earliest time to collision (within yield_time_s) of (v, omega) with a walking person,
   // among the contacts the robot would cause; infinity when none.
   double timeToConflict(double v, double omega) const;

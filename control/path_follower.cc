@@ -17,6 +17,8 @@ namespace {
 constexpr std::size_t kMaxCrumbs = 4000;    // 800 m of path at the default spacing
 constexpr double kArriveTolerance_m = 0.05;
 constexpr double kCreepSpeed_mps = 0.15;
+constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as it walked this long
+constexpr double kLostMaskGrowth_mps = 0.3; // and grows this fast, as where it is grows uncertain
 constexpr double kStandstill_mps = 0.05;    // slower than this, the robot stands (freeze timer)
 constexpr double kShortcutMargin_m = 0.1;   // a straight way keeps this much more off returns
 constexpr double kHeadAlongPathSpeed_mps = 0.3;  // a seen target: from this speed on, heading along the way
@@ -192,8 +194,18 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
                       target.p_RT.allFinite();
   if (usable) remember(p_OR + rotation(odom.yaw_rad) * target.p_RT, p_OR);
   prune(p_OR);
-  // The target's own legs are in the scan: masked where it is, or, lost, where it would be by now.
-  planner_.readMaskingTarget(scan, odom, usable ? &target.p_RT : nullptr, search_, velocity_, t_s_ - last_seen_s_);
+  // The target's own legs are in the scan: masked where it is, or, lost, where it would be by now
+  // (the mask growing with the time it has been unseen).
+  if (usable) {
+    planner_.read(scan, odom, &target.p_RT, params_.target_mask_m);
+  } else if (search_.hasLastSeen()) {
+    const double unseen_s = std::min(t_s_ - last_seen_s_, kPredictHorizon_s);
+    const Eigen::Vector2d predicted_O = search_.lastSeen() + (velocity_.valid() ? Eigen::Vector2d(velocity_.velocity() * unseen_s) : Eigen::Vector2d::Zero());
+    const Eigen::Vector2d predicted_R = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
+    planner_.read(scan, odom, &predicted_R, params_.target_mask_m + kLostMaskGrowth_mps * unseen_s);
+  } else {
+    planner_.read(scan, odom, nullptr, 0);
+  }
 
   VelocityCommand preferred;
   std::vector<Eigen::Vector2d> path_O;
