@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,13 +14,6 @@ namespace {
 
 constexpr double kArriveTolerance_m = 0.05;   // last-seen point reached within this
 constexpr double kCreepSpeed_mps = 0.15;     // so the approach does not decay forever
-constexpr double kDetourMargin_m = 0.1;      // a detour clears the obstacle by the footprint's half
-                                             // width, the clearance and this
-constexpr double kDetourTargetGap_m = 0.5;   // returns this near the target (along the line) are
-                                             // beside it, not in the way
-constexpr double kDetourLink_m = 0.3;        // returns this near each other are one obstacle
-constexpr double kDetourHysteresis_rad = 0.2;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using planar::num;
 using planar::rotation;
@@ -106,10 +98,6 @@ VelocityCommand Follower::doStepWithScan(const TargetInRobot& target, const Odom
                       (target.seen || target.state == TrackState::kTracking) &&
                       target.p_RT.allFinite();
 
-  // A seen target's own legs are in the scan, and the distance law keeps off them: masked. Lost,
-  // what the scan sees is all obstacle: a mask where the target might be by now could hide the
-  // person who hid it.
-  planner_.read(scan, odom, usable ? &target.p_RT : nullptr, planner_.params().target_mask_m);
   VelocityCommand wanted;
   if (usable) {
     mode_ = FollowerMode::kFollowing;
@@ -132,15 +120,17 @@ VelocityCommand Follower::doStepWithScan(const TargetInRobot& target, const Odom
     if (mode_ == FollowerMode::kTurningToHeading) wanted = search_.turn(t_s_, p_OR, yaw, velocity_);
   }
 
+  // A seen target's own legs are in the scan, and the distance law keeps off them: masked. Lost,
+  // what the scan sees is all obstacle: a mask where the target might be by now could hide the
+  // person who hid it.
+  planner_.read(scan, odom, usable ? &target.p_RT : nullptr, planner_.params().target_mask_m);
   shown_ = mode_;
   VelocityCommand cmd;
   if (planner_.scanned()) {
     const LocalPlanner::Plan planned = planner_.plan(wanted, last_cmd_, dt_s, {.own_when_clear = true, .yield_to_walkers = false});
     cmd = planned.cmd;
     if (planned.outcome == LocalPlanner::Outcome::kBlocked) shown_ = FollowerMode::kBlocked;
-    // People's bodies reach beyond their legs: the fallbacks that let the plan get away from what
-    // it is already near must not push into a person (a lost target standing in the way).
-    if (planner_.hardStop(cmd, true)) shown_ = FollowerMode::kBlocked;
+    if (planner_.hardStop(cmd)) shown_ = FollowerMode::kBlocked;
   } else {
     cmd = limit(wanted, dt_s);
   }
@@ -157,10 +147,10 @@ double Follower::forwardCap(double d_m) const {
   return params_.max_speed_mps * ramp;
 }
 
-VelocityCommand Follower::follow(const Eigen::Vector2d& p_RT, double yaw_rad) {
+VelocityCommand Follower::follow(const Eigen::Vector2d& p_RT, double yaw_rad) const {
   const double d = p_RT.norm();
   if (d < 1e-6) return {};
-  const double bearing = headingTo(p_RT);
+  const double bearing = std::atan2(p_RT.y(), p_RT.x());
   const Eigen::Vector2d u_R = p_RT / d;
   // The target's own motion as feedforward, so a walking target is held at follow distance
   // rather than at the distance where the P term alone makes walking speed.
@@ -193,7 +183,7 @@ VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_r
     mode_ = FollowerMode::kTurningToHeading;
     return {};
   }
-  const double bearing = headingTo(r_R);
+  const double bearing = std::atan2(r_R.y(), r_R.x());
   const double left = dist - search_.stopShortM();
   VelocityCommand c;
   c.v_mps = std::min({params_.max_speed_mps, params_.distance_gain * left,
@@ -202,60 +192,6 @@ VelocityCommand Follower::goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_r
   c.v_mps *= std::max(0.0, std::cos(bearing));
   c.omega_radps = params_.heading_gain * bearing;
   return c;
-}
-
-double Follower::headingTo(const Eigen::Vector2d& p_R) {
-  const double straight = std::atan2(p_R.y(), p_R.x());
-  const double d = p_R.norm();
-  if (!planner_.scanned() || d < 1e-6) {
-    detour_side_ = 0;
-    return straight;
-  }
-  const Eigen::Vector2d u = p_R / d;
-  const LocalPlannerParams& lp = planner_.params();
-  // How far from a return the footprint's centre line must pass, as the planner sees it (a
-  // person's, or a pillar's, grown by person_inflation_m).
-  auto reach = [&](std::size_t i) {
-    return lp.half_width_m + lp.clearance_m + kDetourMargin_m + (planner_.isPerson(i) ? lp.person_inflation_m : 0.0);
-  };
-  // The returns nearer than p_R but those of someone walking (who will be gone); those across the
-  // straight line start the obstacle.
-  const auto& points = planner_.points();
-  std::vector<std::size_t> near, obstacle;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (planner_.isWalker(i) || points[i].norm() >= d) continue;
-    near.push_back(i);
-    const double along = points[i].dot(u), across = u.x() * points[i].y() - u.y() * points[i].x();
-    if (along > 0 && along < d - kDetourTargetGap_m && std::abs(across) < reach(i)) obstacle.push_back(i);
-  }
-  if (obstacle.empty()) {
-    detour_side_ = 0;
-    return straight;
-  }
-  // The rest of that obstacle: the returns linked to it.
-  std::vector<char> in(points.size(), 0);
-  for (std::size_t i : obstacle) in[i] = 1;
-  for (std::size_t k = 0; k < obstacle.size(); ++k)
-    for (std::size_t j : near)
-      if (!in[j] && (points[j] - points[obstacle[k]]).norm() <= kDetourLink_m) {
-        in[j] = 1;
-        obstacle.push_back(j);
-      }
-  // Its extent either side of the straight line, each return widened by the clearance it needs.
-  double left = -kInf, right = kInf;
-  for (std::size_t i : obstacle) {
-    const Eigen::Vector2d& q = points[i];
-    const double angle = std::atan2(u.x() * q.y() - u.y() * q.x(), q.dot(u));
-    const double widen = std::asin(std::min(1.0, reach(i) / std::max(q.norm(), 1e-6)));
-    left = std::max(left, angle + widen);
-    right = std::min(right, angle - widen);
-  }
-  double side = std::abs(left) < std::abs(right) ? 1 : -1;
-  if (detour_side_ != 0 && side != detour_side_ &&
-      std::abs(detour_side_ > 0 ? left : right) <= std::abs(side > 0 ? left : right) + kDetourHysteresis_rad)
-    side = detour_side_;
-  detour_side_ = side;
-  return wrapAngle(straight + (side > 0 ? left : right));
 }
 
 VelocityCommand Follower::limit(const VelocityCommand& wanted, double dt_s) const {

@@ -18,15 +18,7 @@
 // this law's (the law's own when that keeps clear); people are obstacles where the scan sees
 // them (no yielding: on the train seeds it did no better, and turning aside for a crosser swings
 // the camera off the target). So the robot steers round a pillar between it and the target
-// instead of driving into it. Where returns of the scan (but a walking person's, who will be gone)
-// stand across the straight line to the target (or the last-seen point), nearer than it, so that
-// the footprint would not pass, the law steers instead for the nearer side of the obstacle they
-// belong to, on a tangent that clears it (the tangent bug's way round, Kamon, Rivlin & Rimon
-// 1998): else every arc near the straight line stops short of a pillar between robot and target,
-// and the robot stands there for good. The side, once taken, is kept while it is no worse than
-// the other by kDetourHysteresis_rad. The hard stop counts people's bodies (the planner's
-// fallbacks, made to get away from what the robot is already near, must not creep into someone
-// standing in the way). Without a scan, the law's own command.
+// instead of driving into it. Without a scan, the law's own command.
 
 #include <Eigen/Core>
 #include <string>
@@ -66,9 +58,7 @@ class Follower : public Controller {
                                  double dt_s) override;
 
  private:
-  VelocityCommand follow(const Eigen::Vector2d& p_RT, double yaw_rad);
-  // The bearing (robot frame) to drive on towards p_RT: its own, or past an obstacle in the way.
-  double headingTo(const Eigen::Vector2d& p_RT);
+  VelocityCommand follow(const Eigen::Vector2d& p_RT, double yaw_rad) const;
   double forwardCap(double d_m) const;
   VelocityCommand goToLastSeen(const Eigen::Vector2d& p_OR, double yaw_rad);
   VelocityCommand limit(const VelocityCommand& wanted, double dt_s) const;
@@ -81,7 +71,6 @@ class Follower : public Controller {
   TargetVelocityFit velocity_;          // of the last-seen positions, odometry frame
   TargetSearch search_;                 // the last sighting, and the search once lost
   LocalPlanner planner_;                // this step's scan, and the way through it
-  double detour_side_ = 0;              // +1 past an obstacle on its left, -1 on its right, 0 none
 };
 
 }  // namespace followsim

@@ -97,8 +97,7 @@ void LocalPlanner::read(const PlanarScan& scan, const Odometry& odom, const Eige
   for (const auto& q : people_.people()) {
     const Eigen::Vector2d q_R = R_RO * (q.p_O - p_OR);
     for (std::size_t i = 0; i < points_R_.size(); ++i)
-      if ((points_R_[i] - q_R).norm() <= q.radius_m + kPersonMatch_m)
-        person_[i] = std::max(person_[i], q.moving ? kWalker : char{1});
+      if ((points_R_[i] - q_R).norm() <= q.radius_m + kPersonMatch_m) person_[i] = 1;
     if (q.moving && q_R.norm() <= params_.yield_distance_m) walkers_.push_back({q_R, R_RO * q.v_O});
   }
 }
@@ -267,9 +266,8 @@ LocalPlanner::Plan LocalPlanner::plan(const VelocityCommand& preferred, const Ve
   return {{std::clamp(0.0, v_lo, std::max(v_lo, v_hi)), 0}, Outcome::kBlocked};
 }
 
-bool LocalPlanner::hardStop(VelocityCommand& cmd, bool bodies) const {
-  if (!(cmd.v_mps > 0) || points_R_.empty() ||
-      canStopBefore(cmd.v_mps, 0, timeToTouch(cmd.v_mps, cmd.omega_radps, 0, bodies)))
+bool LocalPlanner::hardStop(VelocityCommand& cmd) const {
+  if (!(cmd.v_mps > 0) || points_R_.empty() || canStopBefore(cmd.v_mps, 0, timeToTouch(cmd.v_mps, cmd.omega_radps, 0)))
     return false;
   cmd.v_mps = 0;
   if (!canStopBefore(0, cmd.omega_radps, timeToTouch(0, cmd.omega_radps, 0))) cmd.omega_radps = 0;

@@ -20,8 +20,7 @@
 //   conflicting: the one leaving the most time). Past someone coming towards the robot, turning
 //   right earns pass_right_weight, so the two step aside the same way.
 // - hardStop(): whatever was chosen, forward motion is zeroed (even against max_accel) when its arc
-//   touches a return (optionally people's inflated) within the braking distance
-//   v^2 / (2 max_accel) + stop_margin_m.
+//   touches a return within the braking distance v^2 / (2 max_accel) + stop_margin_m.
 
 #include <Eigen/Core>
 #include <string>
@@ -68,10 +67,6 @@ class LocalPlanner {
   bool scanned() const { return scanned_; }
   const LocalPlannerParams& params() const { return params_; }
   const std::vector<Eigen::Vector2d>& points() const { return points_R_; }
-  // Whether points()[i] is a person's (ScanPeople: any cluster narrow enough, a pillar too), and
-  // someone walking's.
-  bool isPerson(std::size_t i) const { return person_[i] != 0; }
-  bool isWalker(std::size_t i) const { return person_[i] == kWalker; }
 
   enum class Outcome { kFree, kYielded, kBlocked };
   struct Plan {
@@ -91,9 +86,8 @@ class LocalPlanner {
   };
   // The command to drive this step, from the controller's own (preferred) and the last one driven.
   Plan plan(const VelocityCommand& preferred, const VelocityCommand& last_cmd, double dt_s, const Style& style) const;
-  // The hard stop on cmd; returns whether it stopped it. bodies: a person's returns count
-  // person_inflation_m nearer here too (their arms and body reach beyond their legs).
-  bool hardStop(VelocityCommand& cmd, bool bodies = false) const;
+  // The hard stop on cmd; returns whether it stopped it.
+  bool hardStop(VelocityCommand& cmd) const;
 
  private:
   // Time (s) the robot holds (v, omega) before its footprint grown by clearance_m (and, with
@@ -113,8 +107,7 @@ class LocalPlanner {
   LocalPlannerParams params_;
   FollowerParams limits_;
   std::vector<Eigen::Vector2d> points_R_;  // this step's returns, robot frame
-  static constexpr char kWalker = 2;
-  std::vector<char> person_;               // and whether each is a person's (kWalker: walking)
+  std::vector<char> person_;               // and whether each is a person's
   bool scanned_ = false;
   ScanPeople people_;
   struct Walker {

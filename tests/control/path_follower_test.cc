@@ -558,58 +558,5 @@ TEST(PathFollower, RejectsBadParameters) {
   }
 }
 
-// A target standing 6 m off with a 0.8 m square pillar straight between it and the robot: every
-// arc near the straight line stops short of the pillar, so the Follower goes round it on a tangent
-// (the side nearer its line) and closes to follow distance, from several starts and stands.
-TEST(Follower, WithAScanGoesRoundAPillarStraightBetweenItAndItsTarget) {
-  World2D w;  // x in [1.6, 2.4], y in [-0.4, 0.4]
-  w.walls.push_back({{1.6, -0.4}, {2.4, -0.4}});
-  w.walls.push_back({{2.4, -0.4}, {2.4, 0.4}});
-  w.walls.push_back({{2.4, 0.4}, {1.6, 0.4}});
-  w.walls.push_back({{1.6, 0.4}, {1.6, -0.4}});
-  for (const double target_y : {0.0, 0.2, -0.3}) {
-    for (const double start_y : {0.0, -0.2, 0.3}) {
-      const Walk stands{{{6, target_y}}, 1.0, 1.0};
-      Follower follower{FollowerParams{}};
-      Robot robot;
-      robot.y = start_y;
-      bool touched = false;
-      for (double t = 0; t < 15; t += kDt) {
-        World2D seen_world = w;
-        seen_world.discs.push_back({stands.at(t), 0.2});
-        robot.apply(follower.step(seen(stands.at(t), robot), robot.odom(), scanOf(seen_world, robot), kDt));
-        touched = touched || w.touches(robot.x, robot.y, robot.yaw);
-      }
-      const double d = (stands.at(15) - robot.position()).norm();
-      EXPECT_FALSE(touched) << "target y " << target_y << ", start y " << start_y;
-      EXPECT_NEAR(d, FollowerParams{}.follow_distance_m, 0.3) << "target y " << target_y << ", start y " << start_y;
-    }
-  }
-}
-
-// Someone stands just in front of the bumper (their shins 0.14 m off, their body nearer) while the
-// target, last seen beyond them, is lost: every command that keeps the grown footprint off their
-// body is gone, and the plan's fallbacks (made to get the robot away from what it is already near)
-// would let it creep on to within the braking distance of their shins, into their body. The
-// Follower's hard stop counts people's bodies: it does not creep nearer.
-TEST(Follower, WithAScanDoesNotCreepIntoSomeoneStandingJustInFront) {
-  World2D w;
-  const double bumper_m = PathFollowerParams{}.half_length_m;
-  const Disc shins{{bumper_m + 0.14 + 0.12, 0}, 0.12};
-  w.discs.push_back(shins);
-  Follower follower{FollowerParams{}};
-  Robot robot;
-  double nearest_m = kInf;
-  for (double t = 0; t < 6; t += kDt) {
-    // Seen 3 m ahead for a moment, then lost: the robot goes to where it was last seen.
-    TargetInRobot target = seen({3, 0}, robot);
-    if (t > 0.2) target = TargetInRobot{};
-    robot.apply(follower.step(target, robot.odom(), scanOf(w, robot), kDt));
-    nearest_m = std::min(nearest_m, (shins.c - robot.position()).norm() - shins.r - bumper_m);
-  }
-  EXPECT_GT(nearest_m, 0.12) << "it crept on towards their shins";
-  EXPECT_EQ(follower.mode(), FollowerMode::kGoingToLastSeen);
-}
-
 }  // namespace
 }  // namespace followsim
