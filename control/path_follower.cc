@@ -17,7 +17,6 @@ namespace {
 constexpr std::size_t kMaxCrumbs = 4000;    // 800 m of path at the default spacing
 constexpr double kArriveTolerance_m = 0.05;
 constexpr double kCreepSpeed_mps = 0.15;
-constexpr double kPredictHorizon_s = 3.0;   // a lost target's mask moves on as it walked this long
 constexpr double kLostMaskGrowth_mps = 0.3; // and grows this fast, as where it is grows uncertain
 constexpr double kStandstill_mps = 0.05;    // slower than this, the robot stands (freeze timer)
 constexpr double kShortcutMargin_m = 0.1;   // a straight way keeps this much more off returns
@@ -199,8 +198,11 @@ VelocityCommand PathFollower::doStepWithScan(const TargetInRobot& target, const 
   if (usable) {
     planner_.read(scan, odom, &target.p_RT, params_.target_mask_m);
   } else if (search_.hasLastSeen()) {
-    const double unseen_s = std::min(t_s_ - last_seen_s_, kPredictHorizon_s);
-    const Eigen::Vector2d predicted_O = search_.lastSeen() + (velocity_.valid() ? Eigen::Vector2d(velocity_.velocity() * unseen_s) : Eigen::Vector2d::Zero());
+    // It walks on as the search looks for it, as long.
+    const double unseen_s = std::min(t_s_ - last_seen_s_, TargetSearch::kPredictHorizon_s);
+    const Eigen::Vector2d walked_O = velocity_.valid() ? Eigen::Vector2d(velocity_.velocity() * unseen_s)
+                                                       : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d predicted_O = search_.lastSeen() + walked_O;
     const Eigen::Vector2d predicted_R = rotation(-odom.yaw_rad) * (predicted_O - p_OR);
     planner_.read(scan, odom, &predicted_R, params_.target_mask_m + kLostMaskGrowth_mps * unseen_s);
   } else {

@@ -11,7 +11,6 @@ namespace followsim {
 namespace {
 
 constexpr double kStandingSpeed_mps = 0.2;   // slower targets count as standing still
-constexpr double kPredictHorizon_s = 3.0;    // a lost target is looked for along its path this long
 constexpr double kHeadingTolerance_rad = 0.1;
 constexpr double kStandingSweep_rad = 0.6;   // a target lost standing: sweep this far either side
 constexpr double kGoingRound_radps = 0.1;    // a target whose bearing turns faster goes round the robot

@@ -21,6 +21,9 @@ namespace followsim {
 
 class TargetSearch {
  public:
+  // A lost target is looked for along its path, walking on at its fitted velocity, this long.
+  static constexpr double kPredictHorizon_s = 3.0;
+
   // Reads follow_distance_m, last_seen_stop_m, heading_gain and search_turn_rate_radps.
   explicit TargetSearch(const FollowerParams& params) : params_(params) {}
 
